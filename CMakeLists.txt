@@ -27,6 +27,10 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(doctest REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+# NLopt's C++ build (libnlopt-cxx-dev): its config sits in cmake/nlopt_cxx,
+# beside the C-only cmake/nlopt, so the suffix picks it.
+find_package(NLopt 2.7 REQUIRED CONFIG PATH_SUFFIXES nlopt_cxx NO_DEFAULT_PATH
+  PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake /usr/lib/cmake)
 
 # ---- Version string: git describe, fixed at configure time -------------------
 execute_process(COMMAND git describe --always --dirty --tags
@@ -54,6 +58,13 @@ file(READ ${CMAKE_SOURCE_DIR}/app/plot_run.py RLVSIM_PLOT_SCRIPT)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/plot_run.py)
 configure_file(${CMAKE_SOURCE_DIR}/cmake/plot_script.h.in
   ${CMAKE_BINARY_DIR}/generated/app/plot_script.h @ONLY)
+# The plotting script of `rlvsim compare --plot`, embedded likewise.
+if(EXISTS ${CMAKE_SOURCE_DIR}/app/plot_compare.py)
+  file(READ ${CMAKE_SOURCE_DIR}/app/plot_compare.py RLVSIM_COMPARE_PLOT_SCRIPT)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/plot_compare.py)
+  configure_file(${CMAKE_SOURCE_DIR}/cmake/compare_plot_script.h.in
+    ${CMAKE_BINARY_DIR}/generated/app/compare_plot_script.h @ONLY)
+endif()
 
 set(RLVSIM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
 
@@ -88,7 +99,7 @@ target_compile_options(rlvsim_io PRIVATE ${RLVSIM_WARNINGS})
 file(GLOB RLVSIM_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.cpp)
 add_library(rlvsim_sim STATIC ${RLVSIM_SIM_SOURCES})
 target_include_directories(rlvsim_sim PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(rlvsim_sim PUBLIC rlvsim_model rlvsim_solvers rlvsim_io)
+target_link_libraries(rlvsim_sim PUBLIC rlvsim_model rlvsim_solvers rlvsim_io NLopt::nlopt_cxx)
 target_compile_options(rlvsim_sim PRIVATE ${RLVSIM_WARNINGS})
 target_compile_definitions(rlvsim_sim PRIVATE
   RLVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 PACKAGES=(cmake make g++ git pkg-config
   libsundials-dev libeigen3-dev libhdf5-dev nlohmann-json3-dev doctest-dev
-  libcli11-dev libfmt-dev
+  libcli11-dev libfmt-dev libnlopt-cxx-dev
   python3 python3-h5py python3-matplotlib python3-numpy)
 
 missing=()
