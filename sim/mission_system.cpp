@@ -53,6 +53,7 @@ MissionSystem::MissionSystem(const SimConfig& config)
       ascent_aero_(config.mission->stack_aero.small_alpha),
       liftoff_aero_(config.mission->stack_aero.liftoff),
       winged_body_aero_(config.mission->winged_body_aero),
+      loads_(*config.mission, ascent_aero_, liftoff_aero_, winged_body_aero_),
       heating_(config.mission->heating, layout_),
       ins_(config.mission->navigation.ins, layout_),
       actuators_(config.mission->actuators, layout_),
@@ -156,11 +157,20 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
 
   // 4. Propulsion and loads, all from the state (achieved deflections are
   //    actuator states), so the control laws below see this instant's loads.
-  const WingedBodyAeroParameters& wb = winged_body_aero_.parameters();
-  const double qS = qbar * wb.reference_area_m2;
   s.actuator_position_rad.resize(actuators_.size());
   for (std::size_t k = 0; k < actuators_.size(); ++k) s.actuator_position_rad[k] = actuators_.position(k, y);
   const auto pos = [&](std::size_t k) { return s.actuator_position_rad[k]; };
+  SurfaceCommands achieved;
+  for (int k = 0; k < 4; ++k) achieved.fin_rad[k] = pos(fin_[k]);
+  achieved.sitvc_pitch_rad = pos(sitvc_pitch_);
+  achieved.sitvc_yaw_rad = pos(sitvc_yaw_);
+  achieved.body_flap_rad = pos(body_flap_);
+  achieved.inner_elevon_left_rad = pos(elevon_inner_left_);
+  achieved.inner_elevon_right_rad = pos(elevon_inner_right_);
+  achieved.outer_elevon_left_rad = pos(elevon_outer_left_);
+  achieved.outer_elevon_right_rad = pos(elevon_outer_right_);
+  achieved.rudder_left_rad = pos(rudder_left_);
+  achieved.rudder_right_rad = pos(rudder_right_);
   if (stacked) {
     SolidMotorInput mi;
     mi.burn_time_s = t;
@@ -172,7 +182,7 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
     // thrust towards +z_body (nose up for a nozzle behind the CM), yaw > 0
     // towards -y_body (nose right); the motor model rotates the thrust vector
     // right-handed about body y and z, the opposite sense for both.
-    mi.sitvc_deflection_rad = -Eigen::Vector2d(pos(sitvc_pitch_), pos(sitvc_yaw_));
+    mi.sitvc_deflection_rad = MissionLoads::motor_sitvc_rad(achieved);
     s.motor = motor_.evaluate(mi);
     const double k = thrust_scale(t);
     s.motor.F_body_N *= k;
@@ -185,51 +195,18 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
     s.motor = SolidMotorOutput{};
   }
 
-  // Winged-body aero coefficients at this flight condition for given deflections.
-  const auto coeff = [&](const SurfaceDeflections& d) {
-    return winged_body_aero_.coefficients(f.air, Eigen::Vector3d::Zero(), d);
-  };
-  SurfaceDeflections achieved;
-  achieved.inner_left_elevon_rad = pos(elevon_inner_left_);
-  achieved.inner_right_elevon_rad = pos(elevon_inner_right_);
-  achieved.outer_left_elevon_rad = pos(elevon_outer_left_);
-  achieved.outer_right_elevon_rad = pos(elevon_outer_right_);
-  achieved.body_flap_rad = pos(body_flap_);
-  const double rudder_yaw = 0.5 * (pos(rudder_left_) + pos(rudder_right_));
-  const double rudder_flare = 0.5 * (pos(rudder_right_) - pos(rudder_left_));
-  achieved.left_rudder_rad = -rudder_yaw;  // aero tables: trailing edge left positive
-  achieved.right_rudder_rad = -rudder_yaw;
-  achieved.speed_brake_rad = std::max(0.0, 2.0 * rudder_flare);
-  s.speed_brake_flare_rad = rudder_flare;
+  s.speed_brake_flare_rad = MissionLoads::speed_brake_flare_rad(achieved);
   if (stacked) {
-    // Roll moment of the differential outer elevons on the stack (eq. 22 RM).
-    SurfaceDeflections roll_only;
-    roll_only.outer_left_elevon_rad = achieved.outer_left_elevon_rad;
-    roll_only.outer_right_elevon_rad = achieved.outer_right_elevon_rad;
-    const double dCl = coeff(roll_only).Cl - coeff(SurfaceDeflections{}).Cl;
-    const double RM = qS * wb.reference_span_m * dCl;
-    const AeroLoads a = ascent_aero_loads(mode_.ascent_aero, liftoff_aero_, ascent_aero_, f.air, cm, RM);
-    f.F_aero_body = a.F_body_N;
-    f.M_aero_cm_body = a.M_cm_body_Nm;
-    // Fin-tip control forces (control_allocation.h: fin k at roll angle phi_k, "plus" layout).
-    const double N_delta = qbar * mission_.fins.area_m2 * mission_.fins.normal_force_slope_per_rad;
-    const double lever = mission_.fins.station_m - cm.x();
-    s.F_fins_body.setZero();
-    s.M_fins_body.setZero();
-    const bool cross = config_.mission->gnc.control_allocation.fin_layout == FinLayout::kCross;
-    for (int k = 0; k < 4; ++k) {
-      const double phi = (cross ? std::numbers::pi / 4 : 0.0) + k * std::numbers::pi / 2;
-      const double Nk = N_delta * pos(fin_[k]);
-      s.F_fins_body += Nk * Eigen::Vector3d(0.0, std::sin(phi), -std::cos(phi));
-      s.M_fins_body += Nk * Eigen::Vector3d(-mission_.fins.radius_m, lever * std::cos(phi), lever * std::sin(phi));
-    }
-    f.F_aero_body += s.F_fins_body;
-    f.M_aero_cm_body += s.M_fins_body;
+    const StackLoads a = loads_.stack(mode_.ascent_aero, f.air, cm, achieved);
+    f.F_aero_body = a.total.F_body_N;
+    f.M_aero_cm_body = a.total.M_cm_body_Nm;
+    s.F_fins_body = a.fins.F_body_N;
+    s.M_fins_body = a.fins.M_cm_body_Nm;
   } else {
     const Eigen::Vector3d omega_air_body = f.omega_body - f.C_body_from_eci * environment_.omega_earth_eci();
-    const WingedBodyAeroResult r = winged_body_aero_.evaluate(f.air, omega_air_body, achieved, cm);
-    f.F_aero_body = r.loads.F_body_N;
-    f.M_aero_cm_body = r.loads.M_cm_body_Nm;
+    const AeroLoads r = loads_.winged_body(f.air, omega_air_body, achieved, cm);
+    f.F_aero_body = r.F_body_N;
+    f.M_aero_cm_body = r.M_cm_body_Nm;
   }
   if (config_.fault && t >= config_.fault->time_s && config_.fault->signal == "aero_force") {
     f.F_aero_body.setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -295,40 +272,8 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
   ci.dynamic_pressure_Pa = qbar;
   ci.mach = f.air.mach;
   ci.alpha_rad = f.air.alpha_rad;
-  ControlEffectiveness& E = ci.effectiveness;
-  // Surface effectiveness by central differences of the aero tables.
-  constexpr double h = 1e-3;  // [rad] difference step: well inside every table cell (1-5 deg)
-  {
-    SurfaceDeflections p, m;
-    p.outer_left_elevon_rad = h;
-    p.outer_right_elevon_rad = -h;
-    m.outer_left_elevon_rad = -h;
-    m.outer_right_elevon_rad = h;
-    E.outer_elevon_roll = qS * wb.reference_span_m * (coeff(p).Cl - coeff(m).Cl) / (2 * h);
-  }
-  if (stacked) {
-    const double N_delta = qbar * mission_.fins.area_m2 * mission_.fins.normal_force_slope_per_rad;
-    const double lever = mission_.fins.station_m - cm.x();
-    E.fin_pitch = 2.0 * lever * N_delta;
-    E.fin_yaw = 2.0 * lever * N_delta;
-    const double arm = s.motor.r_nozzle_from_cm_body_m.x();
-    E.sitvc_pitch = mode_.phase == MissionPhase::kCoast ? 0.0 : -s.motor.thrust_N * arm;
-    E.sitvc_yaw = E.sitvc_pitch;
-  } else {
-    const PitchControlDerivatives pc = winged_body_aero_.pitch_control(f.air.mach, f.air.alpha_rad, SurfaceDeflections{}, cm);
-    E.body_flap_pitch = qS * wb.reference_chord_m * pc.dCm_d_body_flap_per_rad;
-    // pc.dCm_d_elevon is for all four elevons together: half for each pair.
-    E.inner_elevon_pitch = 0.5 * qS * wb.reference_chord_m * pc.dCm_d_elevon_per_rad;
-    E.outer_elevon_pitch = E.inner_elevon_pitch;
-    SurfaceDeflections p, m;
-    p.speed_brake_rad = 2 * h;  // total flare 2 x flare
-    m.speed_brake_rad = 0.0;
-    E.speed_brake_pitch = qS * wb.reference_chord_m * (coeff(p).Cm - coeff(m).Cm) / h;
-    SurfaceDeflections rp, rm;  // both rudders trailing edge right (+) = aero trailing edge left (-)
-    rp.left_rudder_rad = rp.right_rudder_rad = -h;
-    rm.left_rudder_rad = rm.right_rudder_rad = h;
-    E.rudder_yaw = qS * wb.reference_span_m * (coeff(rp).Cn - coeff(rm).Cn) / (2 * h);
-  }
+  ci.effectiveness = loads_.effectiveness(stacked, f.air, cm, mode_.phase == MissionPhase::kCoast ? 0.0 : s.motor.thrust_N,
+                                          s.motor.r_nozzle_from_cm_body_m.x());
   s.allocation = allocation_.allocate(ci, mode_.control);
   const SurfaceCommands& cmd = s.allocation.deflections;
   s.actuator_command_rad.assign(actuators_.size(), 0.0);

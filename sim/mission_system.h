@@ -58,6 +58,7 @@
 #include "sim/core_signals.h"
 #include "sim/flight_environment.h"
 #include "sim/mission_config.h"
+#include "sim/mission_loads.h"
 #include "sim/mission_phases.h"
 #include "sim/recordable_system.h"
 #include "sim/rigid_body_blocks.h"
@@ -161,6 +162,7 @@ class MissionSystem : public RecordableSystem {
   AscentAero ascent_aero_;
   LiftoffNodalAero liftoff_aero_;
   WingedBodyAero winged_body_aero_;
+  MissionLoads loads_;
   StagnationHeating heating_;
   Ins ins_;
   ActuatorBank actuators_;
