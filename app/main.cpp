@@ -1,11 +1,13 @@
 // rlvsim command-line program. Thin: parses arguments and calls sim/ and io/.
 //
 //   rlvsim run [CONFIG] [-o OUT.h5] [--integrator bdf|adams|rk4|euler] [--rtol X]
-//              [--step S] [--output-rate HZ]
+//              [--step S] [--output-rate HZ] [--dynamics six_dof|point_mass] [--steering FILE]
 //   rlvsim check CONFIG
 //   rlvsim export RUN.h5 --csv FILE
 //   rlvsim report RUN.h5 [--markdown FILE] [--json FILE]
 //   rlvsim plot RUN.h5 [-d DIR]
+//   rlvsim optimize [CONFIG] [-o STEERING.json] [--reference REF.h5] [--max-evaluations N]
+//   rlvsim compare RUN.h5 REFERENCE.h5 [--markdown FILE] [--json FILE] [--plot DIR]
 //   rlvsim --help | --version
 //
 // Exit codes: 0 success, 1 run or output failure, 2 bad config or arguments.
@@ -18,18 +20,23 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "app/optimize_command.h"
 #include "io/config_reader.h"
 #include "io/csv_export.h"
+#include "app/compare_plot_script.h"
 #include "app/plot_script.h"
+#include "io/hdf5_reader.h"
 #include "io/run_report.h"
 #include "rlvsim/version.h"
 #include "sim/default_config.h"
 #include "sim/job.h"
 #include "sim/sim_config.h"
 #include "sim/six_dof_system.h"
+#include "sim/trajectory_comparison.h"
 
 namespace {
 
@@ -48,25 +55,51 @@ int command_check(const std::string& config_path) {
   return 2;
 }
 
-/// Writes the embedded plotting script to a temporary file and runs it with
-/// Debian's python3 (which has python3-matplotlib and python3-h5py).
-int command_plot(const std::string& run, const std::string& dir) {
+/// Writes an embedded plotting script to a temporary file and runs it with
+/// Debian's python3 (which has python3-matplotlib and python3-h5py) on args.
+int command_plot(const char* script_text, const std::vector<std::string>& args) {
   const std::filesystem::path script =
       std::filesystem::temp_directory_path() / ("rlvsim_plot_" + std::to_string(getpid()) + ".py");
-  std::ofstream(script) << rlvsim::kPlotScript;
+  std::ofstream(script) << script_text;
   const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   const auto quote = [](const std::string& s) {
     std::string q = "'";
     for (char c : s) q += (c == '\'' ? std::string("'\\''") : std::string(1, c));
     return q + "'";
   };
-  const int status = std::system((python + " " + quote(script.string()) + " " + quote(run) + " " + quote(dir)).c_str());
+  std::string command = python + " " + quote(script.string());
+  for (const auto& a : args) command += " " + quote(a);
+  const int status = std::system(command.c_str());
   std::filesystem::remove(script);
   if (status != 0) {
     std::cerr << "plot error: " << python << " failed (needs python3-matplotlib and python3-h5py)\n";
     return 1;
   }
   return 0;
+}
+
+/// rlvsim compare: deviations of RUN from REFERENCE (sim/trajectory_comparison.h).
+int command_compare(const std::string& run, const std::string& reference, std::string md, std::string json,
+                    const std::string& plot_dir) {
+  rlvsim::TrajectoryComparison c;
+  try {
+    c = rlvsim::compare_trajectories(rlvsim::TrajectoryReader(run), rlvsim::TrajectoryReader(reference));
+  } catch (const std::exception& e) {
+    std::cerr << "compare error: " << e.what() << '\n';
+    return 2;
+  }
+  std::cout << rlvsim::format_comparison_text(c);
+  if (md.empty()) md = std::filesystem::path(run).replace_extension(".compare.md").string();
+  if (json.empty()) json = std::filesystem::path(run).replace_extension(".compare.json").string();
+  std::ofstream md_out(md), json_out(json);
+  md_out << rlvsim::format_comparison_markdown(c);
+  json_out << rlvsim::comparison_to_json(c).dump(2) << '\n';
+  if (!md_out.flush() || !json_out.flush()) {
+    std::cerr << "compare error: could not write " << md << " or " << json << '\n';
+    return 1;
+  }
+  std::cout << "\nwrote " << md << " and " << json << '\n';
+  return plot_dir.empty() ? 0 : command_plot(rlvsim::kComparePlotScript, {run, reference, plot_dir});
 }
 
 }  // namespace
@@ -90,6 +123,10 @@ int main(int argc, char** argv) {
   run->add_option("--rtol", rtol, "override /solver/rtol (CVODE relative tolerance)");
   run->add_option("--step", step, "override /solver/fixed_step_s (RK4, Euler) [s]");
   run->add_option("--output-rate", rate, "override the output rate [Hz] (/output/interval_s = 1/rate)");
+  std::string dynamics, steering;
+  run->add_option("--dynamics", dynamics, "override /dynamics: six_dof or point_mass (3-DOF, trimmed)")
+      ->check(CLI::IsMember({"six_dof", "point_mass"}));
+  run->add_option("--steering", steering, "ascent_guidance JSON (e.g. from rlvsim optimize) replacing the mission's");
 
   // check
   auto* check = app.add_subcommand("check", "validate a config and its data files without running");
@@ -115,6 +152,19 @@ int main(int argc, char** argv) {
   plot->add_option("run", plot_input, "HDF5 file written by rlvsim run")->required()->check(CLI::ExistingFile);
   plot->add_option("-d,--dir", plot_dir, "output folder")->capture_default_str();
 
+  // compare
+  auto* cmp = app.add_subcommand("compare", "deviations of a run from a reference trajectory (screen, Markdown, JSON)");
+  std::string cmp_run, cmp_ref, cmp_md, cmp_json, cmp_plot;
+  cmp->add_option("run", cmp_run, "HDF5 file written by rlvsim run (e.g. the 6-DOF mission)")->required();
+  cmp->add_option("reference", cmp_ref, "HDF5 reference trajectory (e.g. the point-mass run)")->required();
+  cmp->add_option("--markdown", cmp_md, "Markdown file (default: RUN.compare.md)");
+  cmp->add_option("--json", cmp_json, "JSON file (default: RUN.compare.json)");
+  cmp->add_option("--plot", cmp_plot, "also draw PNGs (Figure 5 and others) into this folder");
+
+  // optimize
+  rlvsim::app::OptimizeOptions optimize_options;
+  auto* opt = rlvsim::app::add_optimize_command(app, optimize_options);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -124,6 +174,8 @@ int main(int argc, char** argv) {
 
   if (*run) {
     if (!integrator.empty()) options.overrides.integrator = integrator;
+    if (!dynamics.empty()) options.overrides.dynamics = dynamics;
+    if (!steering.empty()) options.overrides.ascent_steering_file = steering;
     options.overrides.rtol = rtol;
     options.overrides.fixed_step_s = step;
     options.overrides.output_rate_hz = rate;
@@ -167,6 +219,8 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  if (*plot) return command_plot(plot_input, plot_dir);
+  if (*plot) return command_plot(rlvsim::kPlotScript, {plot_input, plot_dir});
+  if (*opt) return rlvsim::app::run_optimize_command(optimize_options);
+  if (*cmp) return command_compare(cmp_run, cmp_ref, cmp_md, cmp_json, cmp_plot);
   return 2;
 }

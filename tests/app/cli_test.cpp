@@ -122,3 +122,32 @@ TEST_CASE("run without a config runs the embedded default job, the WBRV mission,
     CHECK(std::filesystem::file_size(plots / fig) > 10000);  // a drawn PNG, not an empty file
   }
 }
+
+TEST_CASE("compare writes the comparison beside the run, draws Figure 5, and rejects a file without the signals") {
+  // The calm-air mission compared with itself: a complete run with every signal compare needs.
+  const std::string calm = (kTmp / "rlvsim_cli_calm.h5").string();
+  const Result r = sh("run " + std::string(RLVSIM_SOURCE_DIR) + "/config/wbrv/mission_calm.json -o " + calm);
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const std::filesystem::path plots = kTmp / "rlvsim_cli_compare_plots";
+  std::filesystem::remove_all(plots);
+  const Result cmp = sh("compare " + calm + " " + calm + " --plot " + plots.string());
+  INFO(cmp.output);
+  CHECK(cmp.exit_code == 0);
+  CHECK(cmp.output.find("aerodynamic descent") != std::string::npos);
+  CHECK(std::filesystem::file_size(kTmp / "rlvsim_cli_calm.compare.md") > 0);
+  CHECK(std::filesystem::file_size(kTmp / "rlvsim_cli_calm.compare.json") > 0);
+  for (const char* fig : {"fig05_altitude_vs_time.png", "altitude_vs_downrange.png", "speed_vs_time.png",
+                          "flight_path_angle_vs_time.png", "ascent_deviation_vs_time.png"}) {
+    INFO(fig);
+    CHECK(std::filesystem::file_size(plots / fig) > 10000);  // a drawn PNG, not an empty file
+  }
+  // A NESC case has no flight-path angle or downrange: bad input, exit code 2, one line naming file and signal.
+  const std::string nesc = (kTmp / "rlvsim_cli_compare_nesc.h5").string();
+  REQUIRE(sh("run " + kCase9 + " -o " + nesc).exit_code == 0);
+  const Result bad = sh("compare " + calm + " " + nesc);
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.output.rfind("compare error: reference file '" + nesc + "' has no signal /trajectory/flight_path_angle", 0) ==
+        0);
+  CHECK(sh("compare " + calm + " /nonexistent/reference.h5").exit_code == 2);
+}
