@@ -5,6 +5,7 @@
 #include "io/csv_table.h"
 #include "model/table_atmosphere.h"
 #include "model/us1976_atmosphere.h"
+#include "model/vacuum_above_atmosphere.h"
 
 namespace rlvsim {
 
@@ -19,7 +20,8 @@ Gravity make_gravity(const SimConfig& config) {
                  config.gravity.model == "point_mass" ? GravityModel::kPointMass : GravityModel::kJ2);
 }
 
-std::unique_ptr<Atmosphere> make_atmosphere(const SimConfig& config) {
+namespace {
+std::unique_ptr<Atmosphere> make_base_atmosphere(const SimConfig& config) {
   const AtmosphereConfig& a = config.atmosphere;
   if (a.model == "table") {
     const std::string path = resolve_data_path(config, a.file);
@@ -39,6 +41,13 @@ std::unique_ptr<Atmosphere> make_atmosphere(const SimConfig& config) {
   c.out_of_domain = a.altitude_policy == "error" ? US1976AtmosphereConfig::OutOfDomain::kThrow
                                                  : US1976AtmosphereConfig::OutOfDomain::kClamp;
   return std::make_unique<US1976Atmosphere>(c);
+}
+}  // namespace
+
+std::unique_ptr<Atmosphere> make_atmosphere(const SimConfig& config) {
+  std::unique_ptr<Atmosphere> base = make_base_atmosphere(config);
+  if (!config.atmosphere.vacuum_above_m) return base;
+  return std::make_unique<VacuumAboveAtmosphere>(std::move(base), *config.atmosphere.vacuum_above_m);
 }
 
 WindModel make_wind(const SimConfig& config) {

@@ -1,12 +1,15 @@
 #include "sim/sim_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include <Eigen/Eigenvalues>
 
 #include "io/config_reader.h"
+#include "io/csv_table.h"
 #include "sim/mission_config.h"
+#include "sim/propulsion_config.h"
 
 namespace rlvsim {
 
@@ -52,9 +55,7 @@ WindConfig parse_wind(const ConfigNode& n) {
   return w;
 }
 
-VehicleConfig parse_vehicle(const ConfigNode& n) {
-  n.expect_only({"mass_kg", "inertia_kg_m2", "cm_body_m", "aero"});
-  VehicleConfig v;
+void parse_rigid_mass_properties(const ConfigNode& n, VehicleConfig& v) {
   v.mass_kg = n.positive("mass_kg");
   const ConfigNode I = n.object("inertia_kg_m2");
   I.expect_only({"Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz"});
@@ -81,10 +82,126 @@ VehicleConfig parse_vehicle(const ConfigNode& n) {
                                     " kg m^2 break the triangle inequality (largest > sum of the others)");
   }
   v.cm_body_m = n.vector3("cm_body_m", Eigen::Vector3d::Zero());
+}
+
+std::string vehicle_data_path(const std::string& file, const std::string& base_directory) {
+  const std::filesystem::path p(file);
+  if (p.is_absolute() || base_directory.empty()) return p.string();
+  return (std::filesystem::path(base_directory) / p).string();
+}
+
+/// /vehicle/aero with model "tabulated": reads the coefficient tables.
+TabulatedAeroConfig parse_tabulated_aero(const ConfigNode& a, const std::string& base_directory,
+                                         bool staged) {
+  a.expect_only({"model", "reference_area_m2", "reference_span_m", "reference_chord_m", "tables", "edge",
+                 "mrc_body_m", "description", "provenance"});
+  a.string("description", "");  // type checks only
+  a.string("provenance", "");
+  TabulatedAeroConfig c;
+  TabulatedRocketAeroParameters& p = c.parameters;
+  p.reference_area_m2 = a.positive("reference_area_m2");
+  p.reference_span_m = a.positive("reference_span_m", 1.0);
+  p.reference_chord_m = a.positive("reference_chord_m", 1.0);
+  const EdgePolicy edge = parse_edge_policy(a.one_of("edge", {"clamp", "error", "extrapolate"}, "clamp"));
+  if (staged && a.has("mrc_body_m")) {
+    throw ConfigError(a.path() + "/mrc_body_m",
+                      "with /vehicle/staged_propulsion each stage gives its mrc_body_m; remove this key");
+  }
+  c.mrc_body_m = a.vector3("mrc_body_m", Eigen::Vector3d::Zero());
+  const ConfigNode tables = a.object("tables");
+  tables.expect_only({"CD", "CL", "CY", "Cl", "Cm", "Cn"});
+  for (std::size_t k = 0; k < kAeroCoefficientNames.size(); ++k) {
+    const std::string name = kAeroCoefficientNames[k];
+    if (!tables.has(name)) continue;
+    const std::string where = tables.path() + "/" + name;
+    const std::string path = vehicle_data_path(tables.string(name), base_directory);
+    try {
+      const CsvTable csv = read_csv_table(path);
+      if (csv.columns.size() != 2 || csv.columns[1] != name ||
+          !aero_variable_from_axis_name(csv.columns[0])) {
+        throw std::runtime_error(path + ": expected two columns, the variable (alpha_rad, beta_rad, "
+                                 "total_alpha_rad or mach) and " + name);
+      }
+      p.tables[k] = table_from_csv(csv, csv.columns[0], name, edge);
+    } catch (const ConfigError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw ConfigError(where, e.what());
+    }
+  }
+  try {
+    TabulatedRocketAero check(p);  // the model's validation, at start-up
+  } catch (const std::exception& e) {
+    throw ConfigError(a.path(), e.what());
+  }
+  return c;
+}
+
+/// /vehicle/staged_propulsion: the stages and their mass-properties files.
+StagedPropulsionConfig parse_staged_propulsion(const ConfigNode& n, const std::string& base_directory) {
+  n.expect_only({"isp_reference_gravity_m_s2", "inertia_rate_moment_factor", "stages", "description",
+                 "provenance"});
+  n.string("description", "");
+  n.string("provenance", "");
+  StagedPropulsionConfig c;
+  c.parameters.isp_reference_gravity_m_s2 = n.in_range("isp_reference_gravity_m_s2", 1.0, 100.0, 9.80665);
+  c.inertia_rate_moment_factor = n.in_range("inertia_rate_moment_factor", 0.0, 1.0, 0.0);
+  const std::vector<ConfigNode> stages = n.array_of_objects("stages");
+  if (stages.empty()) throw ConfigError(n.path() + "/stages", "expected at least one stage");
+  for (std::size_t k = 0; k < stages.size(); ++k) {
+    const ConfigNode& s = stages[k];
+    s.expect_only({"name", "thrust_N", "isp_s", "ignition_delay_s", "mrc_body_m", "mass_properties",
+                   "description", "provenance"});
+    s.string("description", "");
+    s.string("provenance", "");
+    RocketStageParameters st;
+    st.name = s.string("name");
+    st.thrust_N = s.in_range("thrust_N", 1e-3, 1e9);
+    st.isp_s = s.in_range("isp_s", 1.0, 1e5);
+    if (k == 0) {
+      st.ignition_delay_s = s.in_range("ignition_delay_s", 0.0, 0.0, 0.0);
+    } else {
+      st.ignition_delay_s = s.in_range("ignition_delay_s", 0.0, 1e6);
+    }
+    st.mrc_body_m = s.vector3("mrc_body_m");
+    const ConfigNode mp = s.object("mass_properties");
+    st.mass_properties = parse_mass_properties(mp, base_directory);
+    if (st.mass_properties.key != MassPropertiesKey::kMass) {
+      throw ConfigError(mp.path() + "/key", "a stage's mass properties must be keyed on \"mass\"");
+    }
+    c.parameters.stages.push_back(std::move(st));
+  }
+  try {
+    StagedPropulsion check(c.parameters);  // the model's validation, at start-up
+  } catch (const std::exception& e) {
+    throw ConfigError(n.path() + "/stages", e.what());
+  }
+  return c;
+}
+
+VehicleConfig parse_vehicle(const ConfigNode& n, const std::string& base_directory) {
+  n.expect_only({"mass_kg", "inertia_kg_m2", "cm_body_m", "aero", "staged_propulsion"});
+  VehicleConfig v;
+  if (const auto sp = n.optional_child("staged_propulsion")) {
+    for (const char* key : {"mass_kg", "inertia_kg_m2", "cm_body_m"}) {
+      if (n.has(key)) {
+        throw ConfigError(n.path() + "/" + key, "with /vehicle/staged_propulsion the mass properties come "
+                                                "from the stages' mass_properties files; remove this key");
+      }
+    }
+    v.staged_propulsion = parse_staged_propulsion(*sp, base_directory);
+    // The initial values, for completeness (the system reads the stages).
+    const auto& first = v.staged_propulsion->parameters.stages.front().mass_properties.table;
+    v.mass_kg = *std::max_element(first.mass_kg.begin(), first.mass_kg.end());
+  } else {
+    parse_rigid_mass_properties(n, v);
+  }
   if (const auto a = n.optional_child("aero")) {
-    v.aero_model = a->one_of("model", {"none", "constant"});
+    v.aero_model = a->one_of("model", {"none", "constant", "tabulated"});
     if (v.aero_model == "none") {
       a->expect_only({"model"});
+    } else if (v.aero_model == "tabulated") {
+      v.tabulated_aero = parse_tabulated_aero(*a, base_directory, v.staged_propulsion.has_value());
     } else {
       a->expect_only({"model", "reference_area_m2", "reference_span_m", "reference_chord_m", "CD", "CL",
                       "CY", "Cl", "Cm", "Cn", "Clp", "Clr", "Cmq", "Cnp", "Cnr", "mrc_body_m"});
@@ -168,10 +285,11 @@ SimConfig parse_config(const nlohmann::json& j, const std::string& base_director
     c.gravity.model = g->one_of("model", {"j2", "point_mass"});
   }
   if (const auto a = root.optional_child("atmosphere")) {
-    a->expect_only({"model", "file", "altitude_policy"});
+    a->expect_only({"model", "file", "altitude_policy", "vacuum_above_m"});
     c.atmosphere.model = a->one_of("model", {"us1976", "table"});
     if (c.atmosphere.model == "table") c.atmosphere.file = a->string("file");
     c.atmosphere.altitude_policy = a->one_of("altitude_policy", {"clamp", "error"}, "clamp");
+    if (a->has("vacuum_above_m")) c.atmosphere.vacuum_above_m = a->in_range("vacuum_above_m", 0.0, 1e7);
   }
   if (const auto w = root.optional_child("wind")) c.wind = parse_wind(*w);
   if (root.has("mission")) {
@@ -180,7 +298,7 @@ SimConfig parse_config(const nlohmann::json& j, const std::string& base_director
     }
     c.mission = std::make_shared<const MissionConfig>(parse_mission(root.object("mission"), base_directory));
   } else {
-    c.vehicle = parse_vehicle(root.object("vehicle"));
+    c.vehicle = parse_vehicle(root.object("vehicle"), base_directory);
   }
   c.initial = parse_initial(root.object("initial"));
   if (const auto s = root.optional_child("solver")) parse_solver(*s, c);

@@ -9,9 +9,10 @@
 //   name, description        strings
 //   earth                    EarthConstants (+ "inverse_flattening" as an alternative to "flattening")
 //   gravity   {model: j2 | point_mass}
-//   atmosphere{model: us1976 | table, file, altitude_policy: clamp | error}
+//   atmosphere{model: us1976 | table, file, altitude_policy: clamp | error, vacuum_above_m (optional)}
 //   wind      {model: none | constant | profile, ...}
-//   vehicle   {mass_kg, inertia_kg_m2{Ixx..Iyz}, cm_body_m, aero{model: none | constant, ...}}
+//   vehicle   {mass_kg, inertia_kg_m2{Ixx..Iyz}, cm_body_m, aero{model: none | constant | tabulated, ...},
+//              staged_propulsion{...} (optional; then mass, inertia and CM come from its stages)}
 //   initial   {latitude_rad, longitude_rad, altitude_m, velocity_ned_m_s, euler_ned_rad,
 //              omega_body_rad_s, omega_relative_to: eci | ecef}
 //   solver    {integrator, rtol, max_step_s, fixed_step_s, max_steps, max_order,
@@ -31,7 +32,9 @@
 #include <nlohmann/json.hpp>
 
 #include "model/earth_constants.h"
+#include "model/staged_propulsion.h"
 #include "model/table.h"
+#include "model/tabulated_rocket_aero.h"
 #include "solvers/integrator.h"
 
 namespace rlvsim {
@@ -46,6 +49,7 @@ struct AtmosphereConfig {
   std::string model = "us1976";  ///< "us1976" or "table"
   std::string file;              ///< CSV with altitude_m, temperature_K, pressure_Pa, density_kg_m3 (model "table")
   std::string altitude_policy = "clamp";  ///< outside the model's range: "clamp" or "error"
+  std::optional<double> vacuum_above_m;   ///< [m] vacuum above this altitude (model/vacuum_above_atmosphere.h)
 };
 
 struct WindConfig {
@@ -66,12 +70,41 @@ struct ConstantAeroConfig {
   Eigen::Vector3d mrc_body_m = Eigen::Vector3d::Zero();
 };
 
+/// /vehicle/aero with model "tabulated" (model/tabulated_rocket_aero.h):
+///   reference_area_m2, reference_span_m, reference_chord_m   [m^2], [m], [m] (> 0; span and chord default 1)
+///   tables {CD, CL, CY, Cl, Cm, Cn: file}  CSV files of two columns: the variable
+///            (alpha_rad, beta_rad, total_alpha_rad or mach) and the coefficient,
+///            named as the key; a missing coefficient is 0
+///   edge    "clamp" (default), "error" or "extrapolate" outside a table's range
+///   mrc_body_m  [m] moment reference centre (default 0; with staged propulsion
+///            each stage gives its own and this key is refused)
+struct TabulatedAeroConfig {
+  TabulatedRocketAeroParameters parameters;
+  Eigen::Vector3d mrc_body_m = Eigen::Vector3d::Zero();
+};
+
+/// /vehicle/staged_propulsion (model/staged_propulsion.h):
+///   isp_reference_gravity_m_s2   [m/s^2] g0 in mdot = T / (Isp g0)        default 9.80665
+///   inertia_rate_moment_factor   [-] k of the variable-mass term -k (dI/dt) omega
+///                                 in the angular equation, in [0, 1]      default 0
+///   stages[]  {name, thrust_N, isp_s, ignition_delay_s (0 for the first),
+///              mrc_body_m, mass_properties {file, key: "mass", edge}
+///              (sim/propulsion_config.h), description, provenance}
+struct StagedPropulsionConfig {
+  StagedPropulsionParameters parameters;
+  double inertia_rate_moment_factor = 0.0;  ///< [-] k, see sim/six_dof_system.h
+};
+
 struct VehicleConfig {
   double mass_kg = 1.0;
   double Ixx = 1, Iyy = 1, Izz = 1, Ixy = 0, Ixz = 0, Iyz = 0;  ///< [kg m^2]
   Eigen::Vector3d cm_body_m = Eigen::Vector3d::Zero();  ///< [m] CM w.r.t. the body reference point
-  std::string aero_model = "none";  ///< "none" or "constant"
+  std::string aero_model = "none";  ///< "none", "constant" or "tabulated"
   ConstantAeroConfig aero;
+  TabulatedAeroConfig tabulated_aero;  ///< aero_model "tabulated"
+  /// When present, mass, CM and inertia come from the stages' tables (the
+  /// keys mass_kg, inertia_kg_m2 and cm_body_m are then refused).
+  std::optional<StagedPropulsionConfig> staged_propulsion;
 };
 
 struct InitialConditions {

@@ -17,9 +17,28 @@
 //   8. derivatives (eq. 8, 11, 27)
 // evaluate() is const and touches nothing but its output arguments.
 //
+// With /vehicle/staged_propulsion (model/staged_propulsion.h) the mass,
+// centre of mass and inertia come from the bottom stage's table at the
+// integrated mass, the thrust joins the aerodynamic force in step 6, and
+// dm/dt = -mdot while a stage fires. The angular equation then carries the
+// optional variable-mass term (k = inertia_rate_moment_factor, default 0):
+//   I domega/dt = M_cm - omega x (I omega) - k (dI/dt) omega
+// (k = 0: the rigid body of model/rigid_body.h; k = 1: d(I omega)/dt = M_cm;
+// validation/nesc/atmos_17/README.md says why case 17 uses 1/2).
+// The moment reference centre of /vehicle/aero model "tabulated" is the
+// bottom stage's mrc_body_m.
+//
 // Events (enabled as configured): "ground_impact" (altitude falls through
 // stop.ground_altitude_m: stop), "apogee" (altitude rate falls through 0:
-// recorded).
+// recorded). With staged propulsion, per stage k:
+//   "burnout_<name>"  (enabled while stage k fires) g = m - m_burnout,k falls
+//                     through 0: the engine stops, m is set to m_burnout,k;
+//   "staging_<name>"  (k >= 1; enabled while stage k-1 coasts after burnout)
+//                     g = t - (t_burnout,k-1 + ignition_delay_k) rises through
+//                     0: stage k-1 is dropped, m is set to m_ignition,k and
+//                     stage k ignites.
+// The discrete mode (bottom stage, firing or coasting, last burnout time)
+// changes only in handle_event(); rhs() reads it and changes nothing.
 
 #include <memory>
 #include <optional>
@@ -29,6 +48,8 @@
 #include "model/ellipsoid.h"
 #include "model/gravity.h"
 #include "model/rigid_body.h"
+#include "model/staged_propulsion.h"
+#include "model/tabulated_rocket_aero.h"
 #include "model/state_layout.h"
 #include "model/wind.h"
 #include "sim/flight_environment.h"
@@ -54,7 +75,7 @@ class SixDofSystem : public RecordableSystem {
   void event_functions(double t, std::span<const double> y, std::span<double> g) const override;
   EventAction handle_event(std::size_t i, double t, std::span<double> y) override;
   std::string diagnose(double t, std::span<const double> y) const override;
-  std::string phase_name() const override { return "flight"; }
+  std::string phase_name() const override;
 
   /// Evaluates every signal, and the derivatives if ydot is not empty.
   RhsStatus evaluate(double t, std::span<const double> y, FlightSignals& s,
@@ -70,6 +91,11 @@ class SixDofSystem : public RecordableSystem {
   // Event indices.
   static constexpr std::size_t kGroundImpact = 0;
   static constexpr std::size_t kApogee = 1;
+  /// Index of "burnout_<name>" of stage k (staged propulsion only).
+  std::size_t burnout_event(std::size_t k) const { return 2 + k; }
+  /// Index of "staging_<name>" of stage k >= 1 (staged propulsion only).
+  std::size_t staging_event(std::size_t k) const { return 2 + stage_count() + (k - 1); }
+  std::size_t stage_count() const { return propulsion_ ? propulsion_->stages() : 0; }
 
  private:
   SimConfig config_;
@@ -77,7 +103,14 @@ class SixDofSystem : public RecordableSystem {
   RigidBodyBlocks rigid_;
   FlightEnvironment environment_;
   std::optional<ConstantAero> aero_;
-  RigidBodyInertia inertia_;
+  std::optional<TabulatedRocketAero> tabulated_aero_;
+  std::optional<StagedPropulsion> propulsion_;
+  double inertia_rate_moment_factor_ = 0.0;  ///< [-] k of the variable-mass term
+  RigidBodyInertia inertia_;  ///< without staged propulsion
+  // Discrete mode of the staged propulsion (changed only in handle_event).
+  std::size_t stage_ = 0;         ///< bottom stage
+  bool firing_ = false;           ///< whether it burns
+  double burnout_time_s_ = 0.0;   ///< [s] last burnout
   Eigen::Vector3d omega_earth_eci_;
   std::vector<EventSpec> events_;
 };
