@@ -1,11 +1,12 @@
 // rlvsim command-line program. Thin: parses arguments and calls sim/ and io/.
 //
 //   rlvsim run [CONFIG] [-o OUT.h5] [--integrator bdf|adams|rk4|euler] [--rtol X]
-//              [--step S] [--output-rate HZ]
+//              [--step S] [--output-rate HZ] [--dynamics six_dof|point_mass] [--steering FILE]
 //   rlvsim check CONFIG
 //   rlvsim export RUN.h5 --csv FILE
 //   rlvsim report RUN.h5 [--markdown FILE] [--json FILE]
 //   rlvsim plot RUN.h5 [-d DIR]
+//   rlvsim optimize [CONFIG] [-o STEERING.json] [--reference REF.h5] [--max-evaluations N]
 //   rlvsim compare RUN.h5 REFERENCE.h5 [--markdown FILE] [--json FILE] [--plot DIR]
 //   rlvsim --help | --version
 //
@@ -23,6 +24,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/optimize_command.h"
 #include "io/config_reader.h"
 #include "io/csv_export.h"
 #include "app/compare_plot_script.h"
@@ -121,6 +123,10 @@ int main(int argc, char** argv) {
   run->add_option("--rtol", rtol, "override /solver/rtol (CVODE relative tolerance)");
   run->add_option("--step", step, "override /solver/fixed_step_s (RK4, Euler) [s]");
   run->add_option("--output-rate", rate, "override the output rate [Hz] (/output/interval_s = 1/rate)");
+  std::string dynamics, steering;
+  run->add_option("--dynamics", dynamics, "override /dynamics: six_dof or point_mass (3-DOF, trimmed)")
+      ->check(CLI::IsMember({"six_dof", "point_mass"}));
+  run->add_option("--steering", steering, "ascent_guidance JSON (e.g. from rlvsim optimize) replacing the mission's");
 
   // check
   auto* check = app.add_subcommand("check", "validate a config and its data files without running");
@@ -155,6 +161,10 @@ int main(int argc, char** argv) {
   cmp->add_option("--json", cmp_json, "JSON file (default: RUN.compare.json)");
   cmp->add_option("--plot", cmp_plot, "also draw PNGs (Figure 5 and others) into this folder");
 
+  // optimize
+  rlvsim::app::OptimizeOptions optimize_options;
+  auto* opt = rlvsim::app::add_optimize_command(app, optimize_options);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -164,6 +174,8 @@ int main(int argc, char** argv) {
 
   if (*run) {
     if (!integrator.empty()) options.overrides.integrator = integrator;
+    if (!dynamics.empty()) options.overrides.dynamics = dynamics;
+    if (!steering.empty()) options.overrides.ascent_steering_file = steering;
     options.overrides.rtol = rtol;
     options.overrides.fixed_step_s = step;
     options.overrides.output_rate_hz = rate;
@@ -208,6 +220,7 @@ int main(int argc, char** argv) {
     }
   }
   if (*plot) return command_plot(rlvsim::kPlotScript, {plot_input, plot_dir});
+  if (*opt) return rlvsim::app::run_optimize_command(optimize_options);
   if (*cmp) return command_compare(cmp_run, cmp_ref, cmp_md, cmp_json, cmp_plot);
   return 2;
 }

@@ -1,5 +1,7 @@
 #include "model/ascent_guidance.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -66,6 +68,17 @@ Eigen::Matrix3d AscentGuidance::C_launch_ned_from_lpi(double launch_azimuth_rad)
        0.0, c, s,
        -1.0, 0.0, 0.0;
   return C;
+}
+
+Eigen::Vector3d AscentGuidance::omega_body_commanded(double ts, double h, const LaunchFrame& launch_frame,
+                                                     AscentGuidanceMode mode) const {
+  constexpr double dt = 0.05;  // [s]
+  const double t_minus = std::max(ts - dt, 0.0);
+  const Eigen::Matrix3d C = C_body_from_eci_commanded(ts, h, launch_frame, mode);
+  const Eigen::Matrix3d Cp = C_body_from_eci_commanded(ts + dt, h, launch_frame, mode);
+  const Eigen::Matrix3d Cm = C_body_from_eci_commanded(t_minus, h, launch_frame, mode);
+  const Eigen::Matrix3d W = -(Cp - Cm) / (ts + dt - t_minus) * C.transpose();
+  return {0.5 * (W(2, 1) - W(1, 2)), 0.5 * (W(0, 2) - W(2, 0)), 0.5 * (W(1, 0) - W(0, 1))};
 }
 
 }  // namespace rlvsim

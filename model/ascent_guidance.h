@@ -106,6 +106,13 @@ class AscentGuidance {
   Eigen::Matrix3d C_body_from_eci_commanded(double time_since_liftoff_s, double altitude_m,
                                             const LaunchFrame& launch_frame, AscentGuidanceMode mode) const;
 
+  /// [rad/s] body rate of the commanded attitude, body axes, w.r.t. ECI: the
+  /// central difference of C_body_from_eci_commanded over +-0.05 s at the
+  /// altitude h ([w x] = -dC/dt C^T; one-sided at t = 0). The step is well
+  /// below the knot spacing of any steering table (seconds).
+  Eigen::Vector3d omega_body_commanded(double time_since_liftoff_s, double altitude_m,
+                                       const LaunchFrame& launch_frame, AscentGuidanceMode mode) const;
+
   /// g-function of the end of the vertical rise [s or m]: x - vertical_rise_end.
   double g_end_of_vertical_rise(double time_since_liftoff_s, double altitude_m) const;
 

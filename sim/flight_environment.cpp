@@ -50,4 +50,14 @@ bool FlightEnvironment::evaluate(FlightSignals& s) const {
   return true;
 }
 
+void FlightEnvironment::apply_attitude(FlightSignals& s, const Eigen::Matrix3d& C_body_from_eci) const {
+  s.C_body_from_eci = C_body_from_eci;
+  s.q_eci_to_body = quaternion_from_dcm(C_body_from_eci);
+  const Eigen::Matrix3d C_ned_from_eci = s.C_ned_from_ecef * s.C_ecef_from_eci;
+  s.C_body_from_ned = s.C_body_from_eci * C_ned_from_eci.transpose();
+  s.euler_ned = euler321_from_dcm(s.C_body_from_ned);
+  s.v_air_body = s.C_body_from_ned * (s.v_ned - s.v_wind_ned);
+  s.air = air_data_from_body_velocity(s.v_air_body, s.atmosphere.density_kg_m3, s.atmosphere.speed_of_sound_m_s);
+}
+
 }  // namespace rlvsim

@@ -33,6 +33,12 @@ class FlightEnvironment {
   /// within 1 km of the Earth's centre (no geodetic solution).
   bool evaluate(FlightSignals& s) const;
 
+  /// Sets the attitude of s (q_eci_to_body and the frames, Euler angles,
+  /// air-relative velocity and air data that depend on it) after evaluate():
+  /// for the point mass, whose attitude is a function of the position and
+  /// velocity (the guidance), not a state.
+  void apply_attitude(FlightSignals& s, const Eigen::Matrix3d& C_body_from_eci) const;
+
   /// NaN injection for reliability tests (config "fault"), applied by
   /// evaluate() from fault.time_s on.
   void set_fault(std::optional<FaultConfig> fault) { fault_ = std::move(fault); }

@@ -1,5 +1,7 @@
 #include "sim/gnc_config.h"
 
+#include "sim/config_section.h"
+
 #include <filesystem>
 #include <initializer_list>
 #include <numbers>
@@ -90,12 +92,12 @@ AscentGuidanceParameters parse_ascent_guidance(const ConfigNode& n, const std::s
   const std::string schedule = n.one_of("schedule", {"time_since_liftoff", "altitude"}, "time_since_liftoff");
   std::string x_column;
   if (schedule == "time_since_liftoff") {
-    n.expect_only({"steering_file", "schedule", "vertical_rise_end_s", "description"});
+    n.expect_only({"steering_file", "schedule", "vertical_rise_end_s", "description", "provenance", "optimization"});
     p.schedule = SteeringSchedule::kTimeSinceLiftoff;
     p.vertical_rise_end = n.in_range("vertical_rise_end_s", 0.0, 1e4);
     x_column = "time_s";
   } else {
-    n.expect_only({"steering_file", "schedule", "vertical_rise_end_m", "description"});
+    n.expect_only({"steering_file", "schedule", "vertical_rise_end_m", "description", "provenance", "optimization"});
     p.schedule = SteeringSchedule::kAltitude;
     p.vertical_rise_end = n.in_range("vertical_rise_end_m", -1e4, 1e6);
     x_column = "altitude_m";
@@ -223,7 +225,7 @@ GncParameters parse_gnc(const ConfigNode& n, const std::string& base_directory) 
   n.expect_only({"ascent_guidance", "descent_guidance", "autopilot", "control_allocation", "description",
                  "provenance"});
   GncParameters g;
-  g.ascent_guidance = parse_ascent_guidance(n.object("ascent_guidance"), base_directory);
+  g.ascent_guidance = section<AscentGuidanceParameters>(n, "ascent_guidance", base_directory, parse_ascent_guidance);
   g.descent_guidance = parse_descent_guidance(n.object("descent_guidance"), base_directory);
   const ConfigNode ap = n.object("autopilot");
   ap.expect_only({"ascent", "descent", "description"});

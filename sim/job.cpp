@@ -13,7 +13,10 @@
 #include "io/hdf5_writer.h"
 #include "rlvsim/version.h"
 #include "sim/default_config.h"
+#include "sim/gnc_config.h"
+#include "sim/mission_config.h"
 #include "sim/mission_system.h"
+#include "sim/point_mass_mission.h"
 #include "sim/six_dof_system.h"
 #include "sim/trajectory_recorder.h"
 
@@ -65,14 +68,34 @@ void write_stats(TrajectoryWriter& w, const SolverStats& s) {
 }  // namespace
 
 std::unique_ptr<RecordableSystem> make_system(const SimConfig& config) {
+  if (config.mission && config.dynamics == Dynamics::kPointMass) return std::make_unique<PointMassMissionSystem>(config);
   if (config.mission) return std::make_unique<MissionSystem>(config);
   return std::make_unique<SixDofSystem>(config);
+}
+
+void override_ascent_steering(SimConfig& config, const std::string& file) {
+  if (!config.mission) throw ConfigError("--steering", "a steering override needs a mission config (/mission)");
+  nlohmann::json j;
+  try {
+    j = read_json_file(file);
+  } catch (const ConfigError& e) {
+    throw ConfigError("--steering", e.message() + " (" + file + ")");
+  }
+  auto mission = std::make_shared<MissionConfig>(*config.mission);
+  const std::string dir = std::filesystem::absolute(std::filesystem::path(file)).parent_path().string();
+  try {
+    mission->gnc.ascent_guidance = parse_ascent_guidance(ConfigNode(j, ""), dir);
+  } catch (const ConfigError& e) {
+    throw ConfigError("--steering (" + file + ")" + e.path(), e.message());
+  }
+  config.mission = mission;
 }
 
 nlohmann::json apply_overrides(nlohmann::json j, const JobOverrides& o) {
   if (!j.is_object()) return j;
   auto& solver = j["solver"];
   if (!solver.is_object()) solver = nlohmann::json::object();
+  if (o.dynamics) j["dynamics"] = *o.dynamics;
   if (o.integrator) solver["integrator"] = *o.integrator;
   if (o.rtol) solver["rtol"] = *o.rtol;
   if (o.fixed_step_s) solver["fixed_step_s"] = *o.fixed_step_s;
@@ -96,6 +119,7 @@ JobResult run_job(const nlohmann::json& config_in, const std::string& base_direc
   try {
     const nlohmann::json as_run = apply_overrides(config_in, options.overrides);
     config = parse_config(as_run, base_directory);
+    if (options.overrides.ascent_steering_file) override_ascent_steering(config, *options.overrides.ascent_steering_file);
     system = make_system(config);  // reads data files
   } catch (const ConfigError& e) {
     log << e.what() << '\n';
@@ -115,6 +139,10 @@ JobResult run_job(const nlohmann::json& config_in, const std::string& base_direc
     writer->set_root_attribute("config", config.source.dump(2));
     writer->set_root_attribute("rlvsim_version", std::string(kGitDescribe));
     writer->set_root_attribute("integrator", to_string(config.solver.kind));
+    writer->set_root_attribute("dynamics", config.dynamics == Dynamics::kPointMass ? "point_mass" : "six_dof");
+    if (options.overrides.ascent_steering_file) {
+      writer->set_root_attribute("ascent_steering_override", *options.overrides.ascent_steering_file);
+    }
     writer->set_root_attribute("status", "incomplete");
     writer->flush();
   } catch (const std::exception& e) {

@@ -22,6 +22,11 @@ namespace rlvsim {
 
 /// Command-line overrides for studies (each replaces the config value).
 struct JobOverrides {
+  std::optional<std::string> dynamics;    ///< six_dof, point_mass
+  /// An ascent_guidance JSON file (e.g. written by `rlvsim optimize`) that
+  /// replaces /mission/gnc/ascent_guidance; recorded as the root attribute
+  /// "ascent_steering_override".
+  std::optional<std::string> ascent_steering_file;
   std::optional<std::string> integrator;  ///< bdf, adams, rk4, euler
   std::optional<double> rtol;
   std::optional<double> fixed_step_s;
@@ -43,9 +48,14 @@ struct JobResult {
 };
 
 /// The system a config describes: the WBRV mission when it has a "mission"
-/// section, otherwise a rigid vehicle with simple aerodynamics (NESC cases).
+/// section (6-DOF, or point mass with "dynamics": "point_mass"), otherwise a rigid vehicle with simple aerodynamics (NESC cases).
 /// Reads the data files (errors name the file and line).
 std::unique_ptr<RecordableSystem> make_system(const SimConfig& config);
+
+/// Replaces the mission's ascent guidance by the ascent_guidance section in
+/// a JSON file (its steering_file relative to that file). ConfigError naming
+/// the file if it cannot be read or parsed, or if the config has no mission.
+void override_ascent_steering(SimConfig& config, const std::string& ascent_guidance_file);
 
 /// Applies the overrides to a JSON config (the result is the config as run).
 nlohmann::json apply_overrides(nlohmann::json config, const JobOverrides& overrides);

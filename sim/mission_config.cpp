@@ -1,44 +1,12 @@
 #include "sim/mission_config.h"
 
-#include <filesystem>
-#include <functional>
-
 #include "io/config_reader.h"
 #include "sim/actuator_config.h"
+#include "sim/config_section.h"
 #include "sim/propulsion_config.h"
 
 namespace rlvsim {
 
-namespace {
-
-/// Parses sub-section `key`: inline object, or a JSON file named by a string
-/// (relative to base_directory; its own folder is then the base for its data).
-template <typename T>
-T section(const ConfigNode& mission, const std::string& key, const std::string& base_directory,
-          const std::function<T(const ConfigNode&, const std::string&)>& parse) {
-  if (!mission.has(key)) throw ConfigError(mission.path() + "/" + key, "missing required key");
-  const nlohmann::json& value = mission.json().at(key);
-  if (value.is_string()) {
-    std::filesystem::path file(value.get<std::string>());
-    if (file.is_relative()) file = std::filesystem::path(base_directory) / file;
-    nlohmann::json loaded;
-    try {
-      loaded = read_json_file(file.lexically_normal().string());
-    } catch (const ConfigError& e) {
-      throw ConfigError(mission.path() + "/" + key, e.message() + " (" + e.path() + ")");
-    }
-    try {
-      return parse(ConfigNode(loaded, ""), file.parent_path().string());
-    } catch (const ConfigError& e) {
-      // Name the file and the path inside it.
-      throw ConfigError(mission.path() + "/" + key + " (" + file.lexically_normal().string() + ")" + e.path(),
-                        e.message());
-    }
-  }
-  return parse(mission.object(key), base_directory);
-}
-
-}  // namespace
 
 MissionConfig parse_mission(const ConfigNode& n, const std::string& base) {
   n.expect_only({"description", "launch_azimuth_rad", "separation_dynamic_pressure_Pa", "motor", "stack_mass",

@@ -10,6 +10,17 @@ MissionLoads::MissionLoads(const MissionConfig& mission, const AscentAero& small
                            const WingedBodyAero& winged_body)
     : mission_(mission), small_alpha_(small_alpha), liftoff_(liftoff), winged_body_(winged_body) {}
 
+void MissionLoads::apply_ignition_rise(SolidMotorOutput& m, double t, double rise_time_s) {
+  double x = std::clamp(t / rise_time_s, 0.0, 1.0);
+  const double k = x * x * (3.0 - 2.0 * x);
+  m.F_body_N *= k;
+  m.M_cm_body_Nm *= k;
+  m.F_thrust_body_N *= k;
+  m.M_thrust_cm_body_Nm *= k;
+  m.thrust_N *= k;
+  m.mdot_kg_s *= k;
+}
+
 SurfaceDeflections MissionLoads::aero_deflections(const SurfaceCommands& d) {
   SurfaceDeflections a;
   a.inner_left_elevon_rad = d.inner_elevon_left_rad;
@@ -36,7 +47,10 @@ StackLoads MissionLoads::stack(AscentAeroMode mode, const AirData& air, const Ei
   SurfaceDeflections roll_only;
   roll_only.outer_left_elevon_rad = d.outer_elevon_left_rad;
   roll_only.outer_right_elevon_rad = d.outer_elevon_right_rad;
-  const double dCl = coefficients(air, roll_only).Cl - coefficients(air, SurfaceDeflections{}).Cl;
+  // (Exactly zero with both outer elevons at zero: the table look-ups are skipped.)
+  const double dCl = (d.outer_elevon_left_rad == 0.0 && d.outer_elevon_right_rad == 0.0)
+                         ? 0.0
+                         : coefficients(air, roll_only).Cl - coefficients(air, SurfaceDeflections{}).Cl;
   const double RM = qbar * wb.reference_area_m2 * wb.reference_span_m * dCl;
   StackLoads out;
   out.total = ascent_aero_loads(mode, liftoff_, small_alpha_, air, cm, RM);

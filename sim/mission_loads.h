@@ -29,6 +29,7 @@
 #include "model/ascent_aero.h"
 #include "model/constant_aero.h"
 #include "model/control_allocation.h"
+#include "model/solid_motor.h"
 #include "model/winged_body_aero.h"
 #include "sim/mission_config.h"
 
@@ -53,6 +54,12 @@ class MissionLoads {
   static Eigen::Vector2d motor_sitvc_rad(const SurfaceCommands& d) {
     return -Eigen::Vector2d(d.sitvc_pitch_rad, d.sitvc_yaw_rad);
   }
+
+  /// The motor's output scaled by the ignition transient: thrust, moments and
+  /// mass flow times smoothstep(t / rise_time_s) (3x^2 - 2x^3 on [0, 1]), so
+  /// that thrust grows continuously from zero on the pad and the lift-off
+  /// event (thrust = weight) has a root to find.
+  static void apply_ignition_rise(SolidMotorOutput& motor, double t, double rise_time_s);
 
   /// Stack: eq. 20-22 with the outer-elevon roll moment and the fin-tip forces.
   StackLoads stack(AscentAeroMode mode, const AirData& air, const Eigen::Vector3d& cm_body_m,

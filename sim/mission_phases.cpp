@@ -67,4 +67,18 @@ std::optional<MissionPhase> mission_next_phase(MissionEvent e, MissionPhase p) {
   }
 }
 
+std::vector<EventSpec> mission_event_specs() {
+  using D = EventDirection;
+  // Directions: the g-functions of MissionSystem::event_functions() cross zero this way.
+  const std::array<D, kMissionEventCount> direction = {
+      D::kRising,  D::kRising,  D::kFalling, D::kFalling, D::kFalling, D::kRising,
+      D::kEither,  D::kEither,  D::kEither,  D::kFalling, D::kFalling,
+  };
+  std::vector<EventSpec> e;
+  for (std::size_t i = 0; i < kMissionEventCount; ++i) {
+    e.push_back({std::string(to_string(static_cast<MissionEvent>(i))), direction[i]});
+  }
+  return e;
+}
+
 }  // namespace rlvsim

@@ -17,6 +17,9 @@
 #include <array>
 #include <optional>
 #include <string_view>
+#include <vector>
+
+#include "solvers/ode_system.h"
 
 namespace rlvsim {
 
@@ -46,6 +49,9 @@ bool mission_event_enabled(MissionEvent event, MissionPhase phase);
 
 /// The phase after `event` fires in `phase` (nullopt: no phase change).
 std::optional<MissionPhase> mission_next_phase(MissionEvent event, MissionPhase phase);
+
+/// The event specs of the MissionEvent values, in enum order (name and direction).
+std::vector<EventSpec> mission_event_specs();
 
 /// Phases in which the booster is attached (the stack flies).
 inline bool stack_attached(MissionPhase p) { return p <= MissionPhase::kCoast; }

@@ -8,6 +8,7 @@
 #include "model/rigid_body.h"
 #include "model/trajectory_geometry.h"
 #include "sim/core_signals.h"
+#include "sim/mission_events.h"
 
 namespace rlvsim {
 
@@ -15,27 +16,16 @@ namespace {
 
 constexpr double kStandardGravity = 9.80665;  // [m/s^2] g0 (3rd CGPM), for load factors
 
-double smoothstep(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * (3.0 - 2.0 * x);
-}
 
 std::vector<EventSpec> make_event_specs(const ActuatorBank& bank) {
   using D = EventDirection;
-  std::vector<EventSpec> e = {
-      {"liftoff", D::kRising},         {"end_of_vertical_rise", D::kRising}, {"burnout", D::kFalling},
-      {"separation", D::kFalling},     {"apogee", D::kFalling},              {"aero_handover", D::kRising},
-      {"mach_3", D::kEither},          {"mach_1_2", D::kEither},             {"rudder_enable", D::kEither},
-      {"touchdown", D::kFalling},      {"booster_impact", D::kFalling},      {"liftoff_aero_switch", D::kRising},
-      {"bank_reversal", D::kFalling},
-  };
+  std::vector<EventSpec> e = mission_event_specs_with_switches();
   for (std::size_t k = 0; k < bank.event_count(); ++k) {
     e.push_back({bank.event_name(k), static_cast<D>(static_cast<int>(bank.event_direction(k)))});
   }
   return e;
 }
 
-std::vector<SignalDef<MissionSignals>> mission_signal_defs(const ActuatorBank& bank);
 
 }  // namespace
 
@@ -63,7 +53,10 @@ MissionSystem::MissionSystem(const SimConfig& config)
       descent_guidance_(config.mission->gnc.descent_guidance),
       autopilot_ascent_(config.mission->gnc.autopilot_ascent),
       autopilot_descent_(config.mission->gnc.autopilot_descent),
-      allocation_(config.mission->gnc.control_allocation) {
+      allocation_(config.mission->gnc.control_allocation),
+      output_signals_(environment_, heating_,
+                      {config.initial.latitude_rad, config.initial.longitude_rad, config.initial.altitude_m},
+                      config.mission->launch_azimuth_rad) {
   const auto index = [&](const std::string& name) {
     try {
       return actuators_.index_of(name);
@@ -81,31 +74,17 @@ MissionSystem::MissionSystem(const SimConfig& config)
   elevon_outer_right_ = index("elevon_outer_right");
   rudder_left_ = index("rudder_left");
   rudder_right_ = index("rudder_right");
-  launch_point_ = {config.initial.latitude_rad, config.initial.longitude_rad, config.initial.altitude_m};
   events_ = make_event_specs(actuators_);
-  signal_defs_ = mission_signal_defs(actuators_);
+  std::vector<std::string> actuator_names;
+  for (std::size_t k = 0; k < actuators_.size(); ++k) actuator_names.push_back(actuators_.actuator(k).name());
+  signal_defs_ = mission_signal_defs(actuator_names, true);
   mode_.actuators.assign(actuators_.size(), ActuatorMode::kLinear);
   mode_.control.phase = FlightPhase::kAscent;
   mode_.control.effectors = ControlEffectors::kRcs;
 }
 
-double MissionSystem::thrust_scale(double t) const { return smoothstep(t / ignition_rise_time_s_); }
-
 bool MissionSystem::event_enabled(std::size_t i) const {
-  if (i < kMissionEventCount) {
-    const auto e = static_cast<MissionEvent>(i);
-    if (e == MissionEvent::kBoosterImpact && mode_.booster_impacted) return false;
-    if ((e == MissionEvent::kMach3 || e == MissionEvent::kMach1p2 || e == MissionEvent::kRudderEnable) &&
-        mode_.control.effectors != ControlEffectors::kAerodynamic) {
-      return false;
-    }
-    return mission_event_enabled(e, mode_.phase);
-  }
-  if (i == kLiftoffAeroSwitch) {
-    return mode_.ascent_aero == AscentAeroMode::kLiftoffNodal && mode_.phase != MissionPhase::kOnPad &&
-           stack_attached(mode_.phase);
-  }
-  if (i == kBankReversal) return mode_.phase == MissionPhase::kAeroDescent;
+  if (i < kMissionEventsWithSwitches) return mission_event_active(mode_, i);
   // Actuator events: only for the surfaces in use in the phase.
   const std::size_t k = i - kFirstActuatorEvent;
   return mode_.phase != MissionPhase::kOnPad && mode_.phase != MissionPhase::kLanded &&
@@ -184,13 +163,7 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
     // right-handed about body y and z, the opposite sense for both.
     mi.sitvc_deflection_rad = MissionLoads::motor_sitvc_rad(achieved);
     s.motor = motor_.evaluate(mi);
-    const double k = thrust_scale(t);
-    s.motor.F_body_N *= k;
-    s.motor.M_cm_body_Nm *= k;
-    s.motor.F_thrust_body_N *= k;
-    s.motor.M_thrust_cm_body_Nm *= k;
-    s.motor.thrust_N *= k;
-    s.motor.mdot_kg_s *= k;
+    MissionLoads::apply_ignition_rise(s.motor, t, ignition_rise_time_s_);
   } else {
     s.motor = SolidMotorOutput{};
   }
@@ -227,18 +200,11 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
                                       : AscentGuidanceMode::kVerticalRise;
     s.C_cmd_body_from_eci =
         ascent_guidance_.C_body_from_eci_commanded(s.time_since_liftoff_s, f.geodetic.altitude_m, launch_frame_, gm);
-    // Commanded body rate of the steering programme (central difference of the
-    // commanded attitude in time; [w x] = -dC/dt C^T), fed to the autopilot so
+    // Commanded body rate of the steering programme, fed to the autopilot so
     // that its rate loop does not oppose the programmed turn.
     if (!on_pad) {
-      constexpr double dt = 0.05;  // [s] well below the 4-10 s knot spacing of the steering table
-      const double ts = s.time_since_liftoff_s;
-      const Eigen::Matrix3d Cp =
-          ascent_guidance_.C_body_from_eci_commanded(ts + dt, f.geodetic.altitude_m, launch_frame_, gm);
-      const Eigen::Matrix3d Cm = ascent_guidance_.C_body_from_eci_commanded(std::max(ts - dt, 0.0),
-                                                                            f.geodetic.altitude_m, launch_frame_, gm);
-      const Eigen::Matrix3d W = -(Cp - Cm) / (ts + dt - std::max(ts - dt, 0.0)) * s.C_cmd_body_from_eci.transpose();
-      s.omega_cmd_body = Eigen::Vector3d(0.5 * (W(2, 1) - W(1, 2)), 0.5 * (W(0, 2) - W(2, 0)), 0.5 * (W(1, 0) - W(0, 1)));
+      s.omega_cmd_body =
+          ascent_guidance_.omega_body_commanded(s.time_since_liftoff_s, f.geodetic.altitude_m, launch_frame_, gm);
     }
   } else {
     s.descent_inputs = descent_inputs(s);
@@ -296,7 +262,7 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
   s.booster_r_eci = booster_position_eci_.vec<3>(y);
   s.booster_v_eci = booster_velocity_eci_.vec<3>(y);
   // The booster's altitude drives its drag and its impact event once it flies alone.
-  if (!stacked) locate_booster(s);
+  if (!stacked) output_signals_.locate_booster(s);
 
   if (ydot.empty()) return RhsStatus::kOk;
   std::fill(ydot.begin(), ydot.end(), 0.0);
@@ -335,32 +301,6 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
   return all_finite(ydot) ? RhsStatus::kOk : RhsStatus::kFatal;
 }
 
-void MissionSystem::locate_booster(MissionSignals& s) const {
-  const Eigen::Vector3d rb_ecef = s.flight.C_ecef_from_eci * s.booster_r_eci;
-  if (rb_ecef.norm() > Ellipsoid::kMinimumRadius_m) {
-    s.booster_geodetic = environment_.ellipsoid().geodetic_from_ecef(rb_ecef);
-    s.booster_altitude_m = s.booster_geodetic.altitude_m;
-  }
-}
-
-void MissionSystem::derive_output_signals(std::span<const double> y, MissionSignals& s) const {
-  const FlightSignals& f = s.flight;
-  s.heat_load_J_m2 = heating_.heat_load_J_m2(y);
-  const double alpha_total = std::atan2(std::hypot(f.v_air_body.y(), f.v_air_body.z()), f.v_air_body.x());
-  s.q_alpha_Pa_rad = f.air.dynamic_pressure_Pa * alpha_total;
-  const auto range = [&](double latitude_rad, double longitude_rad) {
-    return ground_range(launch_point_.latitude_rad, launch_point_.longitude_rad, mission_.launch_azimuth_rad,
-                        latitude_rad, longitude_rad, environment_.earth().equatorial_radius_m);
-  };
-  const GroundRange gr = range(f.geodetic.latitude_rad, f.geodetic.longitude_rad);
-  s.downrange_m = gr.downrange_m;
-  s.crossrange_m = gr.crossrange_m;
-  s.flight_path_angle_rad = flight_path_angle(f.v_ned);
-  s.bank_angle_rad = bank_angle(f.C_body_from_ned, f.air.alpha_rad, f.air.beta_rad);
-  if (stack_attached(s.phase)) locate_booster(s);  // evaluate() locates it once it flies alone
-  s.booster_downrange_m = range(s.booster_geodetic.latitude_rad, s.booster_geodetic.longitude_rad).downrange_m;
-}
-
 RhsStatus MissionSystem::rhs(double t, std::span<const double> y, std::span<double> ydot) const {
   MissionSignals s;
   return evaluate(t, y, s, ydot);
@@ -369,24 +309,10 @@ RhsStatus MissionSystem::rhs(double t, std::span<const double> y, std::span<doub
 void MissionSystem::event_functions(double t, std::span<const double> y, std::span<double> g) const {
   MissionSignals s;
   evaluate(t, y, s, {});
-  const FlightSignals& f = s.flight;
-  const auto set = [&](MissionEvent e, double v) { g[static_cast<std::size_t>(e)] = v; };
-  set(MissionEvent::kLiftoff, s.motor.F_thrust_body_N.x() - s.weight_N);
-  set(MissionEvent::kEndOfVerticalRise,
-      ascent_guidance_.g_end_of_vertical_rise(s.time_since_liftoff_s, f.geodetic.altitude_m));
-  set(MissionEvent::kBurnout, motor_.g_burnout(t));
-  set(MissionEvent::kSeparation, f.air.dynamic_pressure_Pa - mission_.separation_dynamic_pressure_Pa);
-  set(MissionEvent::kApogee, -f.v_ned.z());
-  set(MissionEvent::kAeroHandover, allocation_.g_aero_handover(f.air.dynamic_pressure_Pa));
-  const auto& ca = config_.mission->gnc.control_allocation;
-  set(MissionEvent::kMach3, f.air.mach - ca.speed_brake_mach_max);
-  set(MissionEvent::kMach1p2, f.air.mach - ca.speed_brake_mach_min);
-  set(MissionEvent::kRudderEnable, f.air.alpha_rad - ca.rudder_alpha_max_rad);
-  set(MissionEvent::kTouchdown, f.geodetic.altitude_m - config_.stop.ground_altitude_m.value_or(0.0));
-  set(MissionEvent::kBoosterImpact, s.booster_altitude_m);
-  g[kLiftoffAeroSwitch] =
-      liftoff_aero_.switch_g(s.time_since_liftoff_s, f.geodetic.altitude_m - launch_point_.altitude_m);
-  g[kBankReversal] = stack_attached(mode_.phase) ? 1.0 : descent_guidance_.g_bank_reversal(s.descent_inputs, mode_.bank_side);
+  const MissionEventModels models{config_,         ascent_guidance_, motor_,
+                                  liftoff_aero_,   descent_guidance_, allocation_,
+                                  output_signals_.launch_point().altitude_m};
+  mission_event_functions(models, mode_, t, s, g);
   actuators_.event_functions(y, s.actuator_command_rad, g.subspan(kFirstActuatorEvent));
 }
 
@@ -506,75 +432,6 @@ std::vector<double> MissionSystem::initial_state() const {
   return y;
 }
 
-namespace {
-
-/// The mission's output signals: the core set, then the mission's, then two
-/// per actuator (built per system: the actuator set comes from the config).
-std::vector<SignalDef<MissionSignals>> mission_signal_defs(const ActuatorBank& bank) {
-  {
-    std::vector<SignalDef<MissionSignals>> d;
-    for (const auto& c : core_signal_defs()) {
-      d.push_back({c.spec, [read = c.read](const MissionSignals& s, double* o) { read(s.flight, o); }});
-    }
-    using S = MissionSignals;
-    const auto add = [&](SignalSpec spec, std::function<void(const S&, double*)> f) { d.push_back({spec, f}); };
-    add({"phase", "1", 1, "mission phase index (sim/mission_phases.h MissionPhase)"},
-        [](const S& s, double* o) { o[0] = static_cast<double>(s.phase); });
-    add({"downrange", "m", 1, "range from the launch point along the launch azimuth"},
-        [](const S& s, double* o) { o[0] = s.downrange_m; });
-    add({"crossrange", "m", 1, "range right of the launch azimuth's great circle"},
-        [](const S& s, double* o) { o[0] = s.crossrange_m; });
-    add({"flight_path_angle", "rad", 1, "of the Earth-relative velocity"},
-        [](const S& s, double* o) { o[0] = s.flight_path_angle_rad; });
-    add({"bank_angle", "rad", 1, "roll of the wind axes about the air-relative velocity"},
-        [](const S& s, double* o) { o[0] = s.bank_angle_rad; });
-    add({"q_alpha", "Pa rad", 1, "dynamic pressure times total angle of attack"},
-        [](const S& s, double* o) { o[0] = s.q_alpha_Pa_rad; });
-    add({"heat_flux", "W/m^2", 1, "stagnation-point heat flux at the nose cap"},
-        [](const S& s, double* o) { o[0] = s.heat_flux_W_m2; });
-    add({"g_load_axial", "1", 1, "specific force along body x / g0"},
-        [](const S& s, double* o) { o[0] = s.flight.specific_force_body.x() / kStandardGravity; });
-    add({"g_load_normal", "1", 1, "specific force along -body z / g0"},
-        [](const S& s, double* o) { o[0] = -s.flight.specific_force_body.z() / kStandardGravity; });
-    add({"thrust", "N", 1, "thrust F_vac - p A_e"}, [](const S& s, double* o) { o[0] = s.motor.thrust_N; });
-    add({"alpha_command", "rad", 1, "descent guidance angle of attack"},
-        [](const S& s, double* o) { o[0] = s.alpha_cmd_rad; });
-    add({"bank_command", "rad", 1, "descent guidance bank angle"},
-        [](const S& s, double* o) { o[0] = s.bank_cmd_rad; });
-    add({"omega_body_sensed", "rad/s", 3, "INS gyro output"}, [](const S& s, double* o) { put(s.ins.omega_body, o); });
-    add({"euler_ned_sensed", "rad", 3, "INS attitude, roll pitch yaw w.r.t. NED"},
-        [](const S& s, double* o) { put(s.ins.euler_ned, o); });
-    add({"moment_demand_body", "N m", 3, "autopilot roll, pitch, yaw demand"},
-        [](const S& s, double* o) { put(s.autopilot.moment_demand_body_N_m, o); });
-    add({"rcs_torque_body", "N m", 3, "RCS torque"}, [](const S& s, double* o) { put(s.M_rcs_body, o); });
-    add({"trim_moment_body", "N m", 3, "trim feedforward added to the autopilot demand (winged body)"},
-        [](const S& s, double* o) { put(s.trim_moment_body_N_m, o); });
-    add({"booster_position_eci", "m", 3, "spent booster (3-DOF after separation)"},
-        [](const S& s, double* o) { put(s.booster_r_eci, o); });
-    add({"booster_altitude", "m", 1, "geodetic altitude of the booster"},
-        [](const S& s, double* o) { o[0] = s.booster_altitude_m; });
-    add({"booster_latitude", "rad", 1, "geodetic latitude of the booster"},
-        [](const S& s, double* o) { o[0] = s.booster_geodetic.latitude_rad; });
-    add({"booster_longitude", "rad", 1, "longitude of the booster"},
-        [](const S& s, double* o) { o[0] = s.booster_geodetic.longitude_rad; });
-    add({"booster_downrange", "m", 1, "booster range from the launch point along the launch azimuth"},
-        [](const S& s, double* o) { o[0] = s.booster_downrange_m; });
-    add({"heat_load", "J/m^2", 1, "integrated stagnation-point heat load"},
-        [](const S& s, double* o) { o[0] = s.heat_load_J_m2; });
-    for (std::size_t k = 0; k < bank.size(); ++k) {
-      const std::string name = bank.actuator(k).name();
-      add({"deflection_" + name, "rad", 1, "achieved deflection"},
-          [k](const S& s, double* o) { o[0] = s.actuator_position_rad[k]; });
-      add({"command_" + name, "rad", 1, "commanded deflection"},
-          [k](const S& s, double* o) { o[0] = s.actuator_command_rad[k]; });
-    }
-    add({"deflection_speed_brake", "rad", 1, "rudder flare as speed brake, (right - left) / 2"},
-        [](const S& s, double* o) { o[0] = s.speed_brake_flare_rad; });
-    return d;
-  }
-}
-
-}  // namespace
 
 std::vector<SignalSpec> MissionSystem::signal_specs() const {
   std::vector<SignalSpec> specs = specs_of(signal_defs_);
@@ -587,7 +444,7 @@ std::vector<SignalSpec> MissionSystem::signal_specs() const {
 void MissionSystem::signal_row(double t, std::span<const double> y, std::span<double> row) const {
   MissionSignals s;
   evaluate(t, y, s, {});
-  derive_output_signals(y, s);
+  output_signals_.derive(y, s);
   const auto& defs = signal_defs_;
   fill_row(defs, s, row.data());
   std::size_t offset = 0;

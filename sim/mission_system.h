@@ -59,55 +59,13 @@
 #include "sim/flight_environment.h"
 #include "sim/mission_config.h"
 #include "sim/mission_loads.h"
+#include "sim/mission_signals.h"
 #include "sim/mission_phases.h"
 #include "sim/recordable_system.h"
 #include "sim/rigid_body_blocks.h"
 
 namespace rlvsim {
 
-/// Everything one evaluation derives, for the derivatives and the output.
-struct MissionSignals {
-  FlightSignals flight;
-  MissionPhase phase = MissionPhase::kOnPad;
-  double time_since_liftoff_s = 0.0;
-  MassPropertiesState mass_properties;
-  SolidMotorOutput motor;
-  InsOutput ins;
-  Eigen::Matrix3d C_cmd_body_from_eci = Eigen::Matrix3d::Identity();
-  DescentGuidanceInputs descent_inputs;  ///< what the descent guidance saw (winged body)
-  double alpha_cmd_rad = 0.0, bank_cmd_rad = 0.0;
-  Eigen::Vector3d omega_cmd_body = Eigen::Vector3d::Zero();  ///< [rad/s] commanded body rate (ascent programme)
-  AutopilotOutput autopilot;
-  ControlAllocationOutput allocation;
-  std::vector<double> actuator_command_rad;
-  std::vector<double> actuator_position_rad;
-  Eigen::Vector3d F_fins_body = Eigen::Vector3d::Zero(), M_fins_body = Eigen::Vector3d::Zero();
-  Eigen::Vector3d M_rcs_body = Eigen::Vector3d::Zero();
-  Eigen::Vector3d trim_moment_body_N_m = Eigen::Vector3d::Zero();  ///< [N m] feedforward of the winged body
-  double speed_brake_flare_rad = 0.0;  ///< [rad] rudder flare, (right - left) / 2
-  double heat_flux_W_m2 = 0.0;
-  double q_alpha_Pa_rad = 0.0;
-  double downrange_m = 0.0, crossrange_m = 0.0;
-  double flight_path_angle_rad = 0.0, bank_angle_rad = 0.0;
-  double load_factor = 0.0;  ///< |F_aero| / (m g0)
-  Eigen::Vector3d booster_r_eci = Eigen::Vector3d::Zero(), booster_v_eci = Eigen::Vector3d::Zero();
-  double booster_altitude_m = 0.0;
-  Ellipsoid::Geodetic booster_geodetic;
-  double booster_downrange_m = 0.0;
-  double heat_load_J_m2 = 0.0;
-  double weight_N = 0.0;
-};
-
-struct MissionMode {
-  MissionPhase phase = MissionPhase::kOnPad;
-  AscentAeroMode ascent_aero = AscentAeroMode::kLiftoffNodal;
-  ControlModes control;
-  BankSide bank_side = BankSide::kRight;
-  std::vector<ActuatorMode> actuators;
-  double t_liftoff_s = 0.0;
-  bool booster_impacted = false;
-  double booster_mass_kg = 0.0;
-};
 
 class MissionSystem : public RecordableSystem {
  public:
@@ -137,18 +95,12 @@ class MissionSystem : public RecordableSystem {
 
   // Event indices: the MissionEvent values first, then these, then the
   // actuators' (8 per actuator, ActuatorBank::event_index).
-  static constexpr std::size_t kLiftoffAeroSwitch = kMissionEventCount;
-  static constexpr std::size_t kBankReversal = kMissionEventCount + 1;
-  static constexpr std::size_t kFirstActuatorEvent = kMissionEventCount + 2;
+  static constexpr std::size_t kLiftoffAeroSwitch = kMissionEventCount;      // = kLiftoffAeroSwitchEvent
+  static constexpr std::size_t kBankReversal = kMissionEventCount + 1;       // = kBankReversalEvent
+  static constexpr std::size_t kFirstActuatorEvent = kMissionEventCount + 2; // after sim/mission_events.h
 
  private:
   void set_control_flags_from(const MissionSignals& s);
-  /// Geodetic position of the booster from s.booster_r_eci.
-  void locate_booster(MissionSignals& s) const;
-  /// Signals only the output needs (ranges, flight-path and bank angles,
-  /// q-alpha, heat load): kept out of the right-hand side.
-  void derive_output_signals(std::span<const double> y, MissionSignals& s) const;
-  double thrust_scale(double t) const;
   DescentGuidanceInputs descent_inputs(const MissionSignals& s) const;
 
   SimConfig config_;
@@ -177,7 +129,7 @@ class MissionSystem : public RecordableSystem {
   std::size_t elevon_inner_left_ = 0, elevon_inner_right_ = 0, elevon_outer_left_ = 0, elevon_outer_right_ = 0;
   std::size_t rudder_left_ = 0, rudder_right_ = 0;
   double ignition_rise_time_s_ = 0.2;
-  Ellipsoid::Geodetic launch_point_;
+  MissionOutputSignals output_signals_;
   std::vector<EventSpec> events_;
   std::vector<SignalDef<MissionSignals>> signal_defs_;
   MissionMode mode_;

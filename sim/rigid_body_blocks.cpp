@@ -21,6 +21,14 @@ RigidBodyBlocks add_rigid_body_blocks(StateLayout& layout, const SimConfig& c) {
   return b;
 }
 
+PointMassBlocks add_point_mass_blocks(StateLayout& layout, const SimConfig& c) {
+  PointMassBlocks b;
+  b.position_eci = layout.add_block("position_eci", 3, "m", tolerance_for(c, "position_eci", kAbsTolPosition_m));
+  b.velocity_eci = layout.add_block("velocity_eci", 3, "m/s", tolerance_for(c, "velocity_eci", kAbsTolVelocity_m_s));
+  b.mass = layout.add_block("mass", 1, "kg", tolerance_for(c, "mass", kAbsTolMass_kg));
+  return b;
+}
+
 Quaternion read_rigid_body_state(const RigidBodyBlocks& b, double t, std::span<const double> y, FlightSignals& s) {
   s.t = t;
   s.r_eci = b.position_eci.vec<3>(y);

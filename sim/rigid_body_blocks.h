@@ -34,6 +34,17 @@ struct RigidBodyBlocks {
 /// Registers position_eci, velocity_eci, q_eci_to_body, omega_body and mass.
 RigidBodyBlocks add_rigid_body_blocks(StateLayout& layout, const SimConfig& config);
 
+/// The translational blocks of a point mass (3-DOF): position_eci,
+/// velocity_eci, mass, with the same names, units and tolerances.
+struct PointMassBlocks {
+  StateBlock position_eci;  ///< [m] r_eci
+  StateBlock velocity_eci;  ///< [m/s] v_eci
+  StateBlock mass;          ///< [kg]
+};
+
+/// Registers position_eci, velocity_eci and mass.
+PointMassBlocks add_point_mass_blocks(StateLayout& layout, const SimConfig& config);
+
 /// Step 1: t and the rigid-body state into s (the quaternion normalised);
 /// returns the quaternion as integrated, for the norm-keeping term.
 Quaternion read_rigid_body_state(const RigidBodyBlocks& b, double t, std::span<const double> y, FlightSignals& s);

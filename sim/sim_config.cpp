@@ -273,12 +273,15 @@ void parse_solver(const ConfigNode& n, SimConfig& c) {
 SimConfig parse_config(const nlohmann::json& j, const std::string& base_directory) {
   const ConfigNode root(j);
   root.expect_only({"name", "description", "earth", "gravity", "atmosphere", "wind", "vehicle",
-                    "initial", "solver", "output", "stop", "fault", "provenance", "mission"});
+                    "initial", "solver", "output", "stop", "fault", "provenance", "mission", "dynamics",
+                    "optimize"});
   SimConfig c;
   c.source = j;
   c.base_directory = base_directory;
   c.name = root.string("name", "unnamed");
   c.description = root.string("description", "");
+  c.dynamics = root.one_of("dynamics", {"six_dof", "point_mass"}, "six_dof") == "point_mass" ? Dynamics::kPointMass
+                                                                                            : Dynamics::kSixDof;
   if (const auto e = root.optional_child("earth")) c.earth = parse_earth(*e);
   if (const auto g = root.optional_child("gravity")) {
     g->expect_only({"model"});
@@ -299,6 +302,9 @@ SimConfig parse_config(const nlohmann::json& j, const std::string& base_director
     c.mission = std::make_shared<const MissionConfig>(parse_mission(root.object("mission"), base_directory));
   } else {
     c.vehicle = parse_vehicle(root.object("vehicle"), base_directory);
+    if (c.dynamics == Dynamics::kPointMass) {
+      throw ConfigError("/dynamics", "\"point_mass\" needs a mission (/mission): a /vehicle flies in six_dof only");
+    }
   }
   c.initial = parse_initial(root.object("initial"));
   if (const auto s = root.optional_child("solver")) parse_solver(*s, c);

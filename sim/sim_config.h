@@ -125,9 +125,14 @@ struct FaultConfig {
   double time_s = 0.0;  ///< [s] from this time on
 };
 
+/// How the vehicle's motion is integrated: 6-DOF rigid body, or point mass
+/// (3-DOF: attitude follows the guidance, aerodynamics trimmed; sim/point_mass_mission.h).
+enum class Dynamics { kSixDof, kPointMass };
+
 struct SimConfig {
   std::string name;
   std::string description;
+  Dynamics dynamics = Dynamics::kSixDof;  ///< "dynamics": "six_dof" (default) or "point_mass"
   EarthConstants earth;
   GravityConfig gravity;
   AtmosphereConfig atmosphere;

@@ -1,0 +1,107 @@
+#pragma once
+// The signals of one evaluation of the WBRV mission (MissionSignals), the
+// output-only signals derived from them outside the right-hand side
+// (MissionOutputSignals: ranges, flight-path and bank angles, q-alpha, heat
+// load, the booster's geodetic position), and the list of output signals
+// written under /trajectory. Shared by the 6-DOF mission (sim/mission_system.h)
+// and the point-mass mode (sim/point_mass_mission.h), so both write the same
+// layout; the point mass leaves out what has no meaning without rotational
+// dynamics (body rates, moments, sensed attitude, actuator states).
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "model/actuator.h"
+#include "model/ascent_aero.h"
+#include "model/autopilot.h"
+#include "model/control_allocation.h"
+#include "model/descent_guidance.h"
+#include "model/ellipsoid.h"
+#include "model/heating.h"
+#include "model/ins.h"
+#include "model/mass_properties.h"
+#include "model/solid_motor.h"
+#include "sim/core_signals.h"
+#include "sim/flight_environment.h"
+#include "sim/flight_signals.h"
+#include "sim/mission_phases.h"
+
+namespace rlvsim {
+
+/// Everything one evaluation derives, for the derivatives and the output.
+struct MissionSignals {
+  FlightSignals flight;
+  MissionPhase phase = MissionPhase::kOnPad;
+  double time_since_liftoff_s = 0.0;
+  MassPropertiesState mass_properties;
+  SolidMotorOutput motor;
+  InsOutput ins;
+  Eigen::Matrix3d C_cmd_body_from_eci = Eigen::Matrix3d::Identity();
+  DescentGuidanceInputs descent_inputs;  ///< what the descent guidance saw (winged body)
+  double alpha_cmd_rad = 0.0, bank_cmd_rad = 0.0;
+  Eigen::Vector3d omega_cmd_body = Eigen::Vector3d::Zero();  ///< [rad/s] commanded body rate (ascent programme)
+  AutopilotOutput autopilot;
+  ControlAllocationOutput allocation;
+  std::vector<double> actuator_command_rad;
+  std::vector<double> actuator_position_rad;
+  Eigen::Vector3d F_fins_body = Eigen::Vector3d::Zero(), M_fins_body = Eigen::Vector3d::Zero();
+  Eigen::Vector3d M_rcs_body = Eigen::Vector3d::Zero();
+  Eigen::Vector3d trim_moment_body_N_m = Eigen::Vector3d::Zero();  ///< [N m] feedforward of the winged body
+  double speed_brake_flare_rad = 0.0;  ///< [rad] rudder flare, (right - left) / 2
+  double heat_flux_W_m2 = 0.0;
+  double q_alpha_Pa_rad = 0.0;
+  double downrange_m = 0.0, crossrange_m = 0.0;
+  double flight_path_angle_rad = 0.0, bank_angle_rad = 0.0;
+  double load_factor = 0.0;  ///< |F_aero| / (m g0)
+  Eigen::Vector3d booster_r_eci = Eigen::Vector3d::Zero(), booster_v_eci = Eigen::Vector3d::Zero();
+  double booster_altitude_m = 0.0;
+  Ellipsoid::Geodetic booster_geodetic;
+  double booster_downrange_m = 0.0;
+  double heat_load_J_m2 = 0.0;
+  double weight_N = 0.0;
+};
+
+/// The discrete state of the mission, changed only by event handlers.
+struct MissionMode {
+  MissionPhase phase = MissionPhase::kOnPad;
+  AscentAeroMode ascent_aero = AscentAeroMode::kLiftoffNodal;
+  ControlModes control;
+  BankSide bank_side = BankSide::kRight;
+  std::vector<ActuatorMode> actuators;
+  double t_liftoff_s = 0.0;
+  bool booster_impacted = false;
+  double booster_mass_kg = 0.0;
+};
+
+/// Derives the output-only signals (kept out of the right-hand side).
+class MissionOutputSignals {
+ public:
+  /// Keeps references to the environment and the heating model (members of the same system).
+  MissionOutputSignals(const FlightEnvironment& environment, const StagnationHeating& heating,
+                       Ellipsoid::Geodetic launch_point, double launch_azimuth_rad)
+      : environment_(environment), heating_(heating), launch_point_(launch_point),
+        launch_azimuth_rad_(launch_azimuth_rad) {}
+
+  /// Geodetic position of the booster from s.booster_r_eci.
+  void locate_booster(MissionSignals& s) const;
+  /// Heat load, q-alpha, downrange and crossrange, flight-path and bank angles, booster range.
+  void derive(std::span<const double> y, MissionSignals& s) const;
+  const Ellipsoid::Geodetic& launch_point() const { return launch_point_; }
+
+ private:
+  const FlightEnvironment& environment_;
+  const StagnationHeating& heating_;
+  Ellipsoid::Geodetic launch_point_;
+  double launch_azimuth_rad_;
+};
+
+/// The mission's output signals: the core set, then the mission's, then two
+/// per actuator (deflection_<name>, command_<name>). rotational = false (the
+/// point mass): without omega_body, aero_moment_body, the sensed rates and
+/// attitude, the moment demand, RCS and trim moments; the speed-brake flare is
+/// written as trim_speed_brake.
+std::vector<SignalDef<MissionSignals>> mission_signal_defs(const std::vector<std::string>& actuator_names,
+                                                         bool rotational);
+
+}  // namespace rlvsim
