@@ -76,7 +76,7 @@ std::string nlopt_result_name(nlopt::result r) {
 AscentOptimizationSettings parse_ascent_optimization(const ConfigNode& n, const std::string& /*base_directory*/) {
   n.expect_only({"description", "knot_times_s", "max_dynamic_pressure_Pa", "max_q_alpha_Pa_rad", "min_apogee_m",
                  "max_apogee_m", "max_evaluations", "relative_tolerance", "initial_step_rad", "table_step_s",
-                 "table_end_s", "min_pitch_rad", "max_pitch_rad", "sample_interval_s"});
+                 "table_end_s", "min_pitch_rad", "max_pitch_rad", "sample_interval_s", "constraint_margin"});
   AscentOptimizationSettings s;
   if (n.has("knot_times_s")) {
     s.knot_times_s = n.json().at("knot_times_s").get<std::vector<double>>();
@@ -99,6 +99,7 @@ AscentOptimizationSettings parse_ascent_optimization(const ConfigNode& n, const 
   s.min_pitch_rad = n.in_range("min_pitch_rad", -std::numbers::pi / 2, std::numbers::pi / 2, s.min_pitch_rad);
   s.max_pitch_rad = n.in_range("max_pitch_rad", s.min_pitch_rad, std::numbers::pi / 2, s.max_pitch_rad);
   s.sample_interval_s = n.in_range("sample_interval_s", 1e-3, 10.0, s.sample_interval_s);
+  s.constraint_margin = n.in_range("constraint_margin", 0.0, 0.5, s.constraint_margin);
   return s;
 }
 
@@ -216,23 +217,27 @@ AscentOptimizationResult AscentOptimizer::optimize(
     return cache.p;
   };
   using Fn = std::function<double(const double*)>;
+  // COBYLA sees the limits tightened by the margin, so that its converged
+  // point, which may cross a constraint by a little, meets the true limits.
+  const double apogee_margin_m = s.constraint_margin * (s.max_apogee_m - s.min_apogee_m);
   // A failed flight scores as infeasible and poor (COBYLA needs finite values).
   std::vector<Fn> constraints = {
       [&](const double* x) {
         const auto& p = performance(x);
-        return p.success ? p.max_dynamic_pressure_Pa / s.max_dynamic_pressure_Pa - 1.0 : 10.0;
+        return p.success ? p.max_dynamic_pressure_Pa / (s.max_dynamic_pressure_Pa * (1 - s.constraint_margin)) - 1.0
+                         : 10.0;
       },
       [&](const double* x) {
         const auto& p = performance(x);
-        return p.success ? p.max_q_alpha_Pa_rad / s.max_q_alpha_Pa_rad - 1.0 : 10.0;
+        return p.success ? p.max_q_alpha_Pa_rad / (s.max_q_alpha_Pa_rad * (1 - s.constraint_margin)) - 1.0 : 10.0;
       },
       [&](const double* x) {
         const auto& p = performance(x);
-        return p.success ? (s.min_apogee_m - p.apogee_m) / 1000.0 : 10.0;
+        return p.success ? (s.min_apogee_m + apogee_margin_m - p.apogee_m) / 1000.0 : 10.0;
       },
       [&](const double* x) {
         const auto& p = performance(x);
-        return p.success ? (p.apogee_m - s.max_apogee_m) / 1000.0 : 10.0;
+        return p.success ? (p.apogee_m - s.max_apogee_m + apogee_margin_m) / 1000.0 : 10.0;
       },
   };
   Fn objective = [&](const double* x) {

@@ -27,7 +27,9 @@
 //   max_q_alpha_Pa_rad, min_apogee_m, max_apogee_m, max_evaluations,
 //   relative_tolerance (on the knot pitches), initial_step_rad,
 //   table_step_s, table_end_s, min_pitch_rad, max_pitch_rad, sample_interval_s
-//   (the grid on which max q and max q-alpha are taken).
+//   (the grid on which max q and max q-alpha are taken), constraint_margin.
+// The result is the best flight (highest burn-out Mach) that met the true
+// limits; COBYLA's own last point is used only if no flight did.
 
 #include <functional>
 #include <string>
@@ -55,6 +57,9 @@ struct AscentOptimizationSettings {
   double min_pitch_rad = 0.0;
   double max_pitch_rad = 1.5707963267948966;
   double sample_interval_s = 0.05;
+  /// [-] COBYLA works to limits tightened by this fraction (q and q-alpha
+  /// times 1 - margin; the apogee band shrunk by margin of its width at each end)
+  double constraint_margin = 0.02;
 };
 
 /// Parses /optimize (ConfigError naming the path).

@@ -1,21 +1,23 @@
 #include "sim/point_mass_mission.h"
 
 #include <cmath>
+#include <algorithm>
 #include <limits>
+#include <numbers>
 
 #include "model/rotation.h"
 #include "sim/mission_events.h"
 #include "sim/rigid_body_blocks.h"
+#include "sim/trim_solver.h"
 
 namespace rlvsim {
 
 namespace {
 
 constexpr double kStandardGravity = 9.80665;  // [m/s^2] g0 (3rd CGPM), for load factors
-/// Fixed-point passes of the trim: the control sharing is linear in each
-/// plant's deflection, the tables nearly so within a cell; the third pass
-/// leaves a residual moment below 1e-3 of the first (measured on the default
-/// mission, tests/sim/point_mass_mission_test.cpp).
+/// Allocations of the trim (one fixed-point, then secant steps; file comment):
+/// the residual pitch moment is then below 1e-4 q S c wherever no plant
+/// saturates (tests/sim/point_mass_mission_test.cpp).
 constexpr int kTrimPasses = 3;
 
 /// The trim deflections written as trim_<surface> (radians, allocation convention).
@@ -75,6 +77,25 @@ PointMassMissionSystem::PointMassMissionSystem(const SimConfig& config)
   add_trim_signals(signal_defs_);
   mode_.control.phase = FlightPhase::kAscent;
   mode_.control.effectors = ControlEffectors::kRcs;
+  // The descent trim map (sim/trim_map.h), for a winged body whose CM does not move.
+  const Eigen::Vector3d cm0 = winged_body_mass_.evaluate(0.0, 0.0).cm_body_m;
+  const Eigen::Vector3d cm1 = winged_body_mass_.evaluate(1e5, 0.0).cm_body_m;
+  if ((cm1 - cm0).norm() < 1e-3 && std::abs(cm0.y()) < 1e-9) {
+    const auto& g = config.mission->gnc.descent_guidance;
+    const auto& alpha_values = g.alpha_rad.values();
+    const double margin = 3.0 * std::numbers::pi / 180.0;  // [rad] beyond the schedule and its relief
+    const double alpha_min = *std::min_element(alpha_values.begin(), alpha_values.end()) - g.alpha_relief_rad - margin;
+    const double alpha_max = *std::max_element(alpha_values.begin(), alpha_values.end()) + margin;
+    const auto& ca = config.mission->gnc.control_allocation;
+    const auto& aero = winged_body_aero_.parameters();
+    const TrimMapGrid closed = TrimMap::default_grid(aero, alpha_min, alpha_max);
+    const TrimMapGrid open = ca.use_speed_brake ? TrimMap::default_grid(aero, alpha_min, alpha_max,
+                                                                        0.9 * ca.speed_brake_mach_min,
+                                                                        1.34 * ca.speed_brake_mach_max)
+                                                : TrimMapGrid{};
+    constexpr double kReferenceQ_Pa = 10000.0;  // any q above the hand-over (file comment of sim/trim_map.h)
+    trim_map_.emplace(loads_, allocation_, cm0, closed, open, kReferenceQ_Pa);
+  }
 }
 
 bool PointMassMissionSystem::event_enabled(std::size_t i) const { return mission_event_active(mode_, i); }
@@ -100,7 +121,7 @@ DescentGuidanceInputs PointMassMissionSystem::descent_inputs(const MissionSignal
   return in;
 }
 
-void PointMassMissionSystem::trim(double t, MissionSignals& s) const {
+void PointMassMissionSystem::trim(double t, MissionSignals& s, bool trimmed) const {
   FlightSignals& f = s.flight;
   const bool stacked = stack_attached(mode_.phase);
   const Eigen::Vector3d& cm = s.mass_properties.cm_body_m;
@@ -136,15 +157,32 @@ void PointMassMissionSystem::trim(double t, MissionSignals& s) const {
   ci.mach = f.air.mach;
   ci.alpha_rad = f.air.alpha_rad;
   s.allocation = ControlAllocationOutput{};
-  AeroLoads L = loads_at(SurfaceCommands{});
-  if (!held) {
+  AeroLoads L;
+  const bool aero_effectors = mode_.control.effectors == ControlEffectors::kAerodynamic;
+  if (held || !trimmed) {
+    L = loads_at(SurfaceCommands{});
+  } else if (!stacked && aero_effectors && trim_map_) {
+    // The winged body on its aerodynamic surfaces: from the trim map's demand
+    // and effectiveness (sim/trim_map.h), the trim iteration through the
+    // control sharing (three allocations, no evaluation at zero deflection).
+    const ControlAllocationInputs map_ci = trim_map_->inputs(mode_.control.speed_brake, f.air);
+    const TrimSolution sol = solve_trim(loads_at, allocation_, map_ci, mode_.control, kTrimPasses,
+                                        map_ci.moment_demand_body_N_m);
+    s.allocation = sol.allocation;
+    L = sol.loads;
+  } else if (!stacked && !aero_effectors) {
+    // RCS alone (q below the hand-over): the surfaces stay at zero, the RCS
+    // takes the moment within its limits; one allocation.
+    const TrimSolution sol = solve_trim(loads_at, allocation_, ci, mode_.control, 1);
+    s.allocation = sol.allocation;
+    L = sol.loads;
+  } else {
+    loads_at(SurfaceCommands{});  // the motor at zero deflection, for its thrust and nozzle arm
     ci.effectiveness = loads_.effectiveness(stacked, f.air, cm, mode_.phase == MissionPhase::kCoast ? 0.0 : s.motor.thrust_N,
                                             s.motor.r_nozzle_from_cm_body_m.x());
-    for (int pass = 0; pass < kTrimPasses; ++pass) {
-      ci.moment_demand_body_N_m -= L.M_cm_body_Nm + s.allocation.rcs_torque_body_N_m;
-      s.allocation = allocation_.allocate(ci, mode_.control);
-      L = loads_at(s.allocation.deflections);
-    }
+    const TrimSolution sol = solve_trim(loads_at, allocation_, ci, mode_.control, kTrimPasses);
+    s.allocation = sol.allocation;
+    L = sol.loads;
   }
   s.M_rcs_body = s.allocation.rcs_torque_body_N_m;
   f.F_total_body = L.F_body_N;
@@ -153,7 +191,7 @@ void PointMassMissionSystem::trim(double t, MissionSignals& s) const {
 }
 
 RhsStatus PointMassMissionSystem::evaluate(double t, std::span<const double> y, MissionSignals& s,
-                                           std::span<double> ydot) const {
+                                           std::span<double> ydot, bool trimmed) const {
   FlightSignals& f = s.flight;
   s.phase = mode_.phase;
   const bool stacked = stack_attached(mode_.phase);
@@ -195,8 +233,8 @@ RhsStatus PointMassMissionSystem::evaluate(double t, std::span<const double> y, 
   environment_.apply_attitude(f, s.C_cmd_body_from_eci);
   f.omega_body = s.omega_cmd_body;
 
-  // 4. Trimmed loads.
-  trim(t, s);
+  // 4. Trimmed loads (the event functions need none of them: untrimmed).
+  trim(t, s, trimmed);
   if (config_.fault && t >= config_.fault->time_s && config_.fault->signal == "aero_force") {
     f.F_aero_body.setConstant(std::numeric_limits<double>::quiet_NaN());
     f.F_total_body = f.F_aero_body;
@@ -241,7 +279,9 @@ RhsStatus PointMassMissionSystem::rhs(double t, std::span<const double> y, std::
 
 void PointMassMissionSystem::event_functions(double t, std::span<const double> y, std::span<double> g) const {
   MissionSignals s;
-  evaluate(t, y, s, {});
+  // No g-function reads a trimmed load: lift-off happens on the pad, where
+  // nothing is trimmed; the others read the state, the air data and the guidance.
+  evaluate(t, y, s, {}, false);
   const MissionEventModels models{config_,        ascent_guidance_,  motor_,
                                   liftoff_aero_,  descent_guidance_, allocation_,
                                   output_signals_.launch_point().altitude_m};
@@ -253,7 +293,7 @@ EventAction PointMassMissionSystem::handle_event(std::size_t i, double t, std::s
     return stop_at_apogee_ ? EventAction::kStop : EventAction::kContinue;
   }
   MissionSignals s;
-  evaluate(t, y, s, {});
+  evaluate(t, y, s, {}, false);
   const auto& ca = mission_.gnc.control_allocation;
   if (i < kMissionEventCount) {
     const auto e = static_cast<MissionEvent>(i);

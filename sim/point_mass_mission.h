@@ -12,9 +12,10 @@
 //   trim       the surfaces (and the SITVC, fins and RCS in ascent) take the
 //              deflections that cancel the moment about the CM at that
 //              attitude, found from the same tables through the same control
-//              sharing (model/control_allocation.h): three fixed-point passes
-//              demand_{k+1} = demand_k - M(delta_k), starting from the moment
-//              with every surface at zero. The trim deflections' forces (fin
+//              sharing (model/control_allocation.h): the demand D on each axis
+//              that zeroes the residual R(D) = M(delta(D)) + T_rcs(D), by one
+//              fixed-point step from D = -M(0) and then secant steps (three
+//              allocations in all). The trim deflections' forces (fin
 //              normal forces, thrust deflection, surface lift and drag) act on
 //              the trajectory;
 //   guidance   the descent guidance's load factor input is the load at the
@@ -32,6 +33,7 @@
 // Equations: eq. 8 (translation in ECI), eq. 15 (gravitation), eq. 16-17 (jet
 // damping from the programmed rate), eq. 20-22 and 23-30 (aerodynamics).
 
+#include <optional>
 #include <vector>
 
 #include "model/ascent_aero.h"
@@ -49,6 +51,7 @@
 #include "sim/mission_signals.h"
 #include "sim/recordable_system.h"
 #include "sim/rigid_body_blocks.h"
+#include "sim/trim_map.h"
 
 namespace rlvsim {
 
@@ -73,8 +76,10 @@ class PointMassMissionSystem : public RecordableSystem {
   void signal_row(double t, std::span<const double> y, std::span<double> row) const override;
   std::vector<double> initial_state() const override;
 
-  /// Evaluates every signal, and the derivatives if ydot is not empty.
-  RhsStatus evaluate(double t, std::span<const double> y, MissionSignals& s, std::span<double> ydot) const;
+  /// Evaluates every signal, and the derivatives if ydot is not empty;
+  /// trimmed = false leaves the surfaces at zero (the event functions' case).
+  RhsStatus evaluate(double t, std::span<const double> y, MissionSignals& s, std::span<double> ydot,
+                     bool trimmed = true) const;
 
   const MissionMode& mode() const { return mode_; }
   /// Ends the run at apogee instead of flying on (the ascent optimiser's runs).
@@ -83,7 +88,7 @@ class PointMassMissionSystem : public RecordableSystem {
  private:
   /// Trimmed loads at the attitude in s.flight: fills s.allocation (the trim
   /// deflections and RCS torque), s.motor, the aero force and the moments.
-  void trim(double t, MissionSignals& s) const;
+  void trim(double t, MissionSignals& s, bool trimmed) const;
   DescentGuidanceInputs descent_inputs(const MissionSignals& s) const;
 
   SimConfig config_;
@@ -104,6 +109,7 @@ class PointMassMissionSystem : public RecordableSystem {
   DescentGuidance descent_guidance_;
   ControlAllocation allocation_;
   MissionOutputSignals output_signals_;
+  std::optional<TrimMap> trim_map_;  ///< descent trim on the aerodynamic surfaces (absent if the CM moves)
   double ignition_rise_time_s_ = 0.2;  ///< [s] as the 6-DOF mission (sim/mission_system.h)
   std::vector<EventSpec> events_;
   std::vector<SignalDef<MissionSignals>> signal_defs_;

@@ -34,7 +34,25 @@ constexpr double kTol = 1e-12;  // deg -> rad round-off
 const std::string kDir = std::string(RLVSIM_SOURCE_DIR) + "/config/wbrv";
 const std::string kFile = kDir + "/gnc.json";
 
-nlohmann::json shipped() { return read_json_file(kFile); }
+/// gnc.json with its ascent_guidance file (a file name in the shipped config)
+/// inlined, its steering_file made relative to config/wbrv.
+nlohmann::json shipped() {
+  nlohmann::json j = read_json_file(kFile);
+  if (j["ascent_guidance"].is_string()) {
+    const std::filesystem::path file = std::filesystem::path(kDir) / j["ascent_guidance"].get<std::string>();
+    nlohmann::json a = read_json_file(file.string());
+    a["steering_file"] = (file.parent_path().filename() / a["steering_file"].get<std::string>()).string();
+    j["ascent_guidance"] = a;
+  }
+  return j;
+}
+
+/// The initial-guess steering of the optimiser (guidance/ascent_steering_initial_guess.json).
+AscentGuidanceParameters initial_guess_steering() {
+  const std::string file = kDir + "/guidance/ascent_steering_initial_guess.json";
+  const nlohmann::json j = read_json_file(file);
+  return parse_ascent_guidance(ConfigNode(j), kDir + "/guidance");
+}
 
 /// The message of the ConfigError that parse_gnc throws for j ("" if none).
 std::string error_of(const nlohmann::json& j, const std::string& dir = kDir) {
@@ -72,8 +90,8 @@ TEST_CASE("the shipped WBRV GNC config parses and carries the paper's limits") {
   CHECK(ascent.attitude_gains(40000.0).y() == doctest::Approx(4.88e6).epsilon(1e-12));
 }
 
-TEST_CASE("the shipped steering table rises vertically, then pitches over due east with the file's values") {
-  const AscentGuidance g(load_gnc_file(kFile).ascent_guidance);
+TEST_CASE("the initial-guess steering table rises vertically, then pitches over due east with the file's values") {
+  const AscentGuidance g(initial_guess_steering());
   // Rows of ascent_steering.csv: (6 s, 90 deg), (30 s, 59 deg), (91 s, 28 deg); yaw 90, roll 0.
   CHECK(std::abs(g.steering_angles(3.0, 0.0, AscentGuidanceMode::kVerticalRise).pitch_rad - 90.0 * kDeg) < kTol);
   CHECK(std::abs(g.steering_angles(30.0, 0.0, AscentGuidanceMode::kPitchProgram).pitch_rad - 59.0 * kDeg) < kTol);
