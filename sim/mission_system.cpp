@@ -226,15 +226,19 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
   // 7. Control effectiveness and sharing -> actuator commands, RCS torques.
   ControlAllocationInputs ci;
   ci.moment_demand_body_N_m = s.autopilot.moment_demand_body_N_m;
+  // Trim feedforward: the demand also cancels the aerodynamic moment with the
+  // surfaces (and fins) at zero, so that the PD autopilot does not need an
+  // attitude error proportional to q to hold the trim (its gains are designed
+  // for the dynamics; model/autopilot.h). In ascent this is the stack's
+  // statically unstable moment at the flown alpha (eq. 20-22), which would
+  // otherwise make the attitude lag the steering programme.
   if (!stacked) {
-    // Trim feedforward (winged body): the demand also cancels the aerodynamic
-    // moment with the surfaces at zero, so that the PD autopilot does not need
-    // an attitude error proportional to q to hold the trim (its gains are
-    // designed for the dynamics; model/autopilot.h).
     const Eigen::Vector3d omega_air = f.omega_body - f.C_body_from_eci * environment_.omega_earth_eci();
     s.trim_moment_body_N_m = -winged_body_aero_.evaluate(f.air, omega_air, SurfaceDeflections{}, cm).loads.M_cm_body_Nm;
-    ci.moment_demand_body_N_m += s.trim_moment_body_N_m;
+  } else if (!on_pad) {
+    s.trim_moment_body_N_m = -loads_.stack(mode_.ascent_aero, f.air, cm, SurfaceCommands{}).total.M_cm_body_Nm;
   }
+  ci.moment_demand_body_N_m += s.trim_moment_body_N_m;
   ci.dynamic_pressure_Pa = qbar;
   ci.mach = f.air.mach;
   ci.alpha_rad = f.air.alpha_rad;

@@ -16,10 +16,10 @@
 //     beta shows the wind, not the control;
 //   - max heat flux in descent 8-25 W/cm^2 (paper: 16 W/cm^2);
 //   - max q-alpha in descent 2000-6000 Pa rad (paper: about 4000);
+//   - max q-alpha in ascent 300-1500 Pa rad (paper: about 700), with the
+//     optimised steering (config/wbrv/guidance/ascent_steering_optimized.json,
+//     point-mass limit 1000 Pa rad; the 6-DOF adds its attitude dynamics);
 //   - touch-down range 450-700 km (paper: about 650 km; ISRO: ~450 km).
-// Not met yet, reported and not asserted: max q-alpha in ascent 300-1500
-// Pa rad (the initial-guess steering table flies 1.5-2 deg of alpha near
-// max q: about 2100-2300 Pa rad; issue "point-mass reference" optimises it).
 
 #include <doctest/doctest.h>
 
@@ -144,6 +144,9 @@ TEST_CASE("the WBRV mission flies from lift-off to touch down inside the paper's
       const double heat_descent_W_cm2 = extremum(m.report, "max heat flux in descent") * 1e-4;
       CHECK(heat_descent_W_cm2 > 8.0);
       CHECK(heat_descent_W_cm2 < 25.0);
+      const double q_alpha_ascent = extremum(m.report, "max |q alpha| in ascent");
+      CHECK(q_alpha_ascent > 300.0);
+      CHECK(q_alpha_ascent < 1500.0);
       const double q_alpha_descent = extremum(m.report, "max |q alpha| in descent");
       CHECK(q_alpha_descent > 2000.0);
       CHECK(q_alpha_descent < 6000.0);
