@@ -3,6 +3,7 @@
 //
 //   build/bench_mission [--repeat 5] [--json FILE] [--quick] [--only NAME ...]
 //                       [--budget-s 60] [--reference FILE] [--save-reference FILE]
+//                       [--solver JSON]
 //
 // Settings: BDF and Adams at rtol 1e-6, 1e-8, 1e-10 (the config's max_step_s
 // and other solver keys), RK4 at 10 ms and 1 ms, Euler at 1 ms, the default
@@ -14,8 +15,13 @@
 // distance between the two touch-down points in ECEF) and the largest
 // event-time error [s] (events matched by name and order of occurrence; the
 // events one run has and the other has not are counted), both against a
-// reference run: BDF at rtol 1e-12 with absolute tolerances 100 times tighter
-// on the rigid-body blocks (the point mass against its own reference).
+// reference run: BDF at rtol 1e-12 with the models' own absolute tolerances
+// (1e-9 rad on the actuators, 1e-10 on the INS quaternion and rates...), those
+// of the rigid-body blocks 100 times tighter than their defaults (the point
+// mass against its own reference, with the default absolute tolerances: at
+// 1e-6 m on the position its touch-down guard fires at lift-off).
+// --solver JSON is merged into the config's /solver section of every setting
+// except the references: for tolerance studies.
 //
 // Timed runs integrate into a sink that keeps only the events and the last
 // row, so they measure the integration. Separately:
@@ -123,11 +129,13 @@ struct Setting {
   bool slow = false;        ///< skipped by --quick
 };
 
-/// The default job's config with the dynamics of the setting, parsed.
-rlvsim::SimConfig mission_config(bool point_mass) {
+/// The default job's config with the dynamics of the setting and the solver
+/// keys of solver_patch (merged into /solver), parsed.
+rlvsim::SimConfig mission_config(bool point_mass, const nlohmann::json& solver_patch = nlohmann::json::object()) {
   rlvsim::JobOverrides o;
   if (point_mass) o.dynamics = "point_mass";
-  const nlohmann::json j = rlvsim::apply_overrides(rlvsim::default_job_config(), o);
+  nlohmann::json j = rlvsim::apply_overrides(rlvsim::default_job_config(), o);
+  j["solver"].merge_patch(solver_patch);
   return rlvsim::parse_config(j, rlvsim::default_job_data_directory());
 }
 
@@ -139,8 +147,10 @@ rlvsim::SimConfig configure(const rlvsim::SimConfig& base, const Setting& s, boo
     if (s.fixed_step > 0) c.solver.fixed_step = s.fixed_step;
   }
   if (reference) {
-    // 100 times tighter than the defaults (sim/rigid_body_blocks.h), so that
-    // the absolute tolerances do not cap the reference's accuracy.
+    // The models' own absolute tolerances (not the config's), and on the
+    // rigid-body blocks 100 times tighter than their defaults
+    // (sim/rigid_body_blocks.h), so that they do not cap the reference's accuracy.
+    c.absolute_tolerance.clear();
     c.absolute_tolerance["position_eci"] = 1e-6;
     c.absolute_tolerance["velocity_eci"] = 1e-8;
     c.absolute_tolerance["q_eci_to_body"] = 1e-12;
@@ -171,6 +181,7 @@ RunOutcome run_once(const rlvsim::SimConfig& c) {
 }
 
 struct EventComparison {
+  std::vector<std::pair<std::string, double>> errors;  ///< every matched event: name#k, t - t_ref [s]
   double max_error_s = 0.0;
   std::string worst;     ///< name of the event with the largest error
   int unmatched = 0;     ///< occurrences only one of the runs has
@@ -186,6 +197,7 @@ EventComparison compare_events(const std::vector<EventTime>& run, const std::vec
     const std::size_t n_ref = it == b.end() ? 0 : it->second.size();
     const std::size_t n = std::min(times.size(), n_ref);
     for (std::size_t k = 0; k < n; ++k) {
+      c.errors.push_back({name + "#" + std::to_string(k + 1), times[k] - it->second[k]});
       const double e = std::abs(times[k] - it->second[k]);
       if (e > c.max_error_s) {
         c.max_error_s = e;
@@ -249,23 +261,28 @@ int main(int argc, char** argv) {
   CLI::App app{"Accuracy per cost of the integrators on the full WBRV mission"};
   int repeat = 5;
   double budget_s = 60.0;
-  bool quick = false;
+  bool quick = false, list_events = false;
   std::vector<std::string> only;
-  std::string json_path, reference_path, save_reference_path;
+  std::string json_path, reference_path, save_reference_path, solver_patch_text = "{}";
   app.add_option("--repeat", repeat, "runs per setting (median reported)")->capture_default_str();
   app.add_option("--budget-s", budget_s, "stop repeating a setting once its runs took this long [s]")
       ->capture_default_str();
   app.add_flag("--quick", quick, "one run per setting, no RK4 1 ms or Euler");
+  app.add_flag("--events", list_events, "list every event's time error");
   app.add_option("--only", only, "only the settings whose label contains this text (repeatable)");
   app.add_option("--json", json_path, "also write the results as JSON");
   app.add_option("--reference", reference_path,
                  "read the reference runs from this file (written by --save-reference with the same build)");
   app.add_option("--save-reference", save_reference_path, "write the reference runs to this file");
+  app.add_option("--solver", solver_patch_text,
+                 "JSON merged into the config's /solver for every setting but the references, e.g. "
+                 "'{\"absolute_tolerance\": {\"actuator_*\": 1e-6}}'");
   CLI11_PARSE(app, argc, argv);
   if (quick) repeat = 1;
+  const nlohmann::json solver_patch = nlohmann::json::parse(solver_patch_text);
 
-  const rlvsim::SimConfig six_dof = mission_config(false);
-  const rlvsim::SimConfig point_mass = mission_config(true);
+  const rlvsim::SimConfig six_dof = mission_config(false, solver_patch);
+  const rlvsim::SimConfig point_mass = mission_config(true, solver_patch);
   const rlvsim::IntegratorSettings& d = six_dof.solver;
   std::printf("mission: %s\ndefault solver: %s rtol %g max_step %g s, output every %g s\n", six_dof.name.c_str(),
               rlvsim::to_string(d.kind).c_str(), d.rtol, d.max_step, d.output_interval);
@@ -341,6 +358,9 @@ int main(int argc, char** argv) {
                 walls.size(), st.steps, st.rhs_evaluations, st.jacobian_evaluations, st.root_evaluations,
                 st.error_test_failures, st.nonlinear_convergence_failures, st.restarts, dr, ev.max_error_s,
                 ev.worst.c_str(), ev.unmatched);
+    if (list_events) {
+      for (const auto& [name, e] : ev.errors) std::printf("    %-50s %+.3e s\n", name.c_str(), e);
+    }
     std::fflush(stdout);
     out["settings"].push_back({{"setting", s.label},
                                {"integrator", rlvsim::to_string(c.solver.kind)},
@@ -389,11 +409,13 @@ int main(int argc, char** argv) {
       opt.overrides.output_rate_hz = 100.0;
       std::ostringstream log;
       const auto t0 = Clock::now();
-      const rlvsim::JobResult r = rlvsim::run_job(rlvsim::default_job_config(), rlvsim::default_job_data_directory(), opt, log);
+      nlohmann::json job_config = rlvsim::default_job_config();
+      job_config["solver"].merge_patch(solver_patch);
+      const rlvsim::JobResult r = rlvsim::run_job(job_config, rlvsim::default_job_data_directory(), opt, log);
       job_walls.push_back(seconds_since(t0));
       if (r.exit_code != 0) throw std::runtime_error("job failed: " + log.str());
       const auto t1 = Clock::now();
-      const rlvsim::SimConfig c = mission_config(false);
+      const rlvsim::SimConfig c = mission_config(false, solver_patch);
       run_once(c);
       null_walls.push_back(seconds_since(t1));
     }

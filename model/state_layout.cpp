@@ -47,6 +47,22 @@ std::vector<double> StateLayout::absolute_tolerances() const {
   return tol;
 }
 
+std::size_t StateLayout::set_absolute_tolerance(const std::string& pattern, double absolute_tolerance) {
+  if (!(absolute_tolerance > 0.0) || !std::isfinite(absolute_tolerance)) {
+    throw std::invalid_argument("state blocks \"" + pattern + "\": absolute tolerance must be a positive number");
+  }
+  const bool prefix = !pattern.empty() && pattern.back() == '*';
+  const std::string stem = prefix ? pattern.substr(0, pattern.size() - 1) : pattern;
+  std::size_t count = 0;
+  for (auto& b : blocks_) {
+    if (prefix ? b.name.starts_with(stem) : b.name == stem) {
+      b.absolute_tolerance = absolute_tolerance;
+      ++count;
+    }
+  }
+  return count;
+}
+
 std::vector<std::string> StateLayout::component_names() const {
   std::vector<std::string> names;
   names.reserve(size_);

@@ -72,6 +72,11 @@ class StateLayout {
 
   /// Absolute tolerance of every component, in layout order.
   std::vector<double> absolute_tolerances() const;
+  /// Sets the absolute tolerance of the blocks that `pattern` names: a block
+  /// name, or a prefix followed by '*' ("actuator_*": every actuator block).
+  /// Returns how many blocks it set; throws std::invalid_argument on a
+  /// non-positive or non-finite tolerance.
+  std::size_t set_absolute_tolerance(const std::string& pattern, double absolute_tolerance);
   /// Component names such as "position_eci[0]", in layout order.
   std::vector<std::string> component_names() const;
   /// Name of the block holding component i ("" if out of range).

@@ -132,6 +132,30 @@ double Table::at(double x0, double x1, double x2, double x3) const {
   return interpolate(x.data(), x.size());
 }
 
+namespace {
+
+/// Cell index i in [0, n-2] of xd on breakpoints b (n >= 2): the number of
+/// interior breakpoints b_1 .. b_{n-2} at or below xd, so the end cells also
+/// serve queries beyond the ends (extrapolation).
+inline std::size_t cell_of(const double* b, std::size_t n, double xd) {
+  if (n <= 32) {
+    std::size_t i = 0;
+    for (std::size_t k = 1; k + 1 < n; ++k) i += static_cast<std::size_t>(xd >= b[k]);
+    return i;
+  }
+  return static_cast<std::size_t>(std::upper_bound(b + 1, b + n - 1, xd) - b) - 1;
+}
+
+/// Linear blend exact at t = 0 and t = 1 and for a == b (see the file comment).
+inline double blend(double a, double b, double t) {
+  const double d = b - a;
+  const double from_a = a + t * d;
+  const double from_b = b - (1.0 - t) * d;
+  return t < 0.5 ? from_a : from_b;
+}
+
+}  // namespace
+
 double Table::interpolate(const double* x, std::size_t n) const {
   const std::size_t dims = axes_.size();
   if (n != dims) throw_wrong_arity(n);
@@ -140,25 +164,24 @@ double Table::interpolate(const double* x, std::size_t n) const {
   std::array<double, kMaxDimensions> t{};
   std::size_t base = 0;
   for (std::size_t d = 0; d < dims; ++d) {
-    const std::vector<double>& b = axes_[d].breakpoints;
+    const std::vector<double>& axis = axes_[d].breakpoints;
+    const double* b = axis.data();
+    const std::size_t nb = axis.size();
     double xd = x[d];
     switch (axes_[d].edge) {
       case EdgePolicy::kError:
-        if (!(xd >= b.front() && xd <= b.back())) throw_out_of_range(d, xd);
+        if (!(xd >= b[0] && xd <= b[nb - 1])) throw_out_of_range(d, xd);
         break;
       case EdgePolicy::kClamp:
         if (std::isnan(xd)) return std::numeric_limits<double>::quiet_NaN();
-        xd = std::clamp(xd, b.front(), b.back());
+        xd = std::clamp(xd, b[0], b[nb - 1]);
         break;
       case EdgePolicy::kExtrapolate:
         if (std::isnan(xd)) return std::numeric_limits<double>::quiet_NaN();
         break;
     }
-    if (b.size() == 1) continue;  // t = 0, cell 0: constant along this axis
-    // First interior breakpoint > xd; searching [b_1, b_{n-2}] yields a cell
-    // in [0, n-2] directly, so the end cells also serve extrapolation.
-    const auto upper = std::upper_bound(b.begin() + 1, b.end() - 1, xd);
-    const auto i = static_cast<std::size_t>(upper - b.begin()) - 1;
+    if (nb == 1) continue;  // t = 0, cell 0: constant along this axis
+    const std::size_t i = cell_of(b, nb, xd);
     t[d] = (xd - b[i]) / (b[i + 1] - b[i]);
     base += i * stride_[d];
   }
@@ -166,23 +189,79 @@ double Table::interpolate(const double* x, std::size_t n) const {
   // Cell corners: bit (dims - 1 - d) of k selects the upper side of axis d.
   std::array<double, std::size_t{1} << kMaxDimensions> corner{};
   const std::size_t corners = std::size_t{1} << dims;
+  const double* v = values_.data();
   for (std::size_t k = 0; k < corners; ++k) {
     std::size_t offset = base;
     for (std::size_t d = 0; d < dims; ++d) {
       if ((k >> (dims - 1 - d)) & 1U) offset += corner_step_[d];
     }
-    corner[k] = values_[offset];
+    corner[k] = v[offset];
   }
   // Blend the last axis first: pairs (2j, 2j+1) differ only in axis d.
-  // std::lerp returns a and b exactly at t = 0 and t = 1, and a when a == b.
   for (std::size_t d = dims; d-- > 0;) {
     const std::size_t half = std::size_t{1} << d;
     const double td = t[d];
     for (std::size_t j = 0; j < half; ++j) {
-      corner[j] = std::lerp(corner[2 * j], corner[2 * j + 1], td);
+      corner[j] = blend(corner[2 * j], corner[2 * j + 1], td);
     }
   }
   return corner[0];
+}
+
+double Table::one_sided_slope(std::span<const double> x, std::size_t axis, bool right) const {
+  if (x.size() != axes_.size()) throw_wrong_arity(x.size());
+  if (axis >= axes_.size()) {
+    throw std::invalid_argument(table_prefix(name_) + "slope along axis " + std::to_string(axis) + " of a " +
+                                std::to_string(axes_.size()) + "-axis table");
+  }
+  const std::vector<double>& b = axes_[axis].breakpoints;
+  const std::size_t nb = b.size();
+  const double xa = x[axis];
+  const EdgePolicy edge = axes_[axis].edge;
+  if (std::isnan(xa)) {
+    if (edge == EdgePolicy::kError) throw_out_of_range(axis, xa);
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  if (edge == EdgePolicy::kError && !(xa >= b.front() && xa <= b.back())) throw_out_of_range(axis, xa);
+  if (nb == 1) return 0.0;
+  std::size_t i = 0;
+  if (right) {
+    if (xa >= b.back() || xa < b.front()) {
+      if (edge != EdgePolicy::kExtrapolate) return 0.0;  // flat beyond a clamped end
+      i = xa < b.front() ? 0 : nb - 2;
+    } else {
+      i = cell_of(b.data(), nb, xa);
+    }
+  } else {
+    if (xa <= b.front() || xa > b.back()) {
+      if (edge != EdgePolicy::kExtrapolate) return 0.0;
+      i = xa <= b.front() ? 0 : nb - 2;
+    } else {
+      // The cell b_i < xa <= b_{i+1}.
+      i = cell_of(b.data(), nb, xa);
+      if (xa == b[i] && i > 0) --i;
+    }
+  }
+  // The interpolant at the two breakpoints of the cell (exact there), the other axes as given.
+  std::array<double, kMaxDimensions> at{};
+  std::copy(x.begin(), x.end(), at.begin());
+  at[axis] = b[i + 1];
+  const double upper = interpolate(at.data(), x.size());
+  at[axis] = b[i];
+  const double lower = interpolate(at.data(), x.size());
+  return (upper - lower) / (b[i + 1] - b[i]);
+}
+
+double Table::right_slope(std::span<const double> x, std::size_t axis) const {
+  return one_sided_slope(x, axis, true);
+}
+
+double Table::left_slope(std::span<const double> x, std::size_t axis) const {
+  return one_sided_slope(x, axis, false);
+}
+
+double Table::central_slope(std::span<const double> x, std::size_t axis) const {
+  return 0.5 * (one_sided_slope(x, axis, false) + one_sided_slope(x, axis, true));
 }
 
 void Table::throw_out_of_range(std::size_t d, double x) const {

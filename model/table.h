@@ -4,16 +4,18 @@
 // thrust and mass histories, atmosphere, wind; paper sections 3.4 to 3.7).
 //
 // Equations. On axis d with breakpoints b_0 < b_1 < ... < b_{n-1}, a query x_d
-// falls in cell i_d (b_i <= x_d < b_{i+1}, found by binary search) with the
-// local coordinate
+// falls in cell i_d (b_i <= x_d < b_{i+1}) with the local coordinate
 //     t_d = (x_d - b_i) / (b_{i+1} - b_i).
 // The result is the tensor-product linear blend of the 2^D cell corners,
 // applied one axis at a time from the last axis to the first:
-//     f = (1 - t_d) f_lower + t_d f_upper     (std::lerp).
+//     f = (1 - t_d) f_lower + t_d f_upper,
+// computed as f_lower + t_d (f_upper - f_lower) for t_d < 1/2 and as
+// f_upper - (1 - t_d) (f_upper - f_lower) otherwise (exact at t_d = 0 and 1,
+// and equal to f_lower when f_lower == f_upper).
 // It reproduces, to rounding, any function that is linear in each variable
 // separately within a cell (a + b x + c y + d x y in 2-D, and so on). It
 // returns the stored values exactly at breakpoints (t = 0 and t = 1 are exact
-// in std::lerp) and a constant exactly wherever neighbouring values are equal.
+// in the blend) and a constant exactly wherever neighbouring values are equal.
 //
 // Edge policy, per axis, for a query outside [b_0, b_{n-1}]:
 //   kClamp       the query is moved to the nearest end (value held constant);
@@ -35,7 +37,9 @@
 //
 // Lookup is const, allocation-free and keeps no cache (no "last index"), so a
 // Table may be shared by many threads and called from a pure right-hand side.
-// Cost: one std::upper_bound per axis plus 2^D - 1 std::lerp calls.
+// Cost: one search per axis (a branchless count of the breakpoints below the
+// query on axes of up to 32 breakpoints, a binary search on longer ones) plus
+// 2^D - 1 linear blends.
 
 #include <array>
 #include <cstddef>
@@ -83,6 +87,22 @@ class Table {
   double at(double x0, double x1, double x2) const;
   double at(double x0, double x1, double x2, double x3) const;
 
+  /// Derivative of the interpolant along `axis` at x, from the right: the
+  /// slope of the cell b_i <= x_axis < b_{i+1} (exact: the interpolant is
+  /// linear along each axis within a cell). At or beyond the upper end it is
+  /// 0 under kClamp, the end cell's slope under kExtrapolate; below the lower
+  /// end 0 (kClamp) or the first cell's slope (kExtrapolate). 0 on a
+  /// 1-point axis. Other axes are interpolated as by operator(). NaN for a
+  /// NaN coordinate (std::out_of_range under kError as operator() does).
+  double right_slope(std::span<const double> x, std::size_t axis) const;
+  /// The same from the left: the cell b_i < x_axis <= b_{i+1}.
+  double left_slope(std::span<const double> x, std::size_t axis) const;
+  /// (left_slope + right_slope) / 2: the limit of a central difference with a
+  /// vanishing step. Inside a cell the cell's slope; at an interior
+  /// breakpoint the mean of the two cells' slopes; at a clamped end half
+  /// the end cell's slope.
+  double central_slope(std::span<const double> x, std::size_t axis) const;
+
   const std::string& name() const { return name_; }
   std::size_t dimensions() const { return axes_.size(); }
   const TableAxis& axis(std::size_t i) const { return axes_.at(i); }
@@ -92,6 +112,8 @@ class Table {
 
  private:
   double interpolate(const double* x, std::size_t n) const;
+  /// One-sided slope along `axis` (right = true: from the right).
+  double one_sided_slope(std::span<const double> x, std::size_t axis, bool right) const;
   [[noreturn]] void throw_out_of_range(std::size_t axis, double x) const;
   [[noreturn]] void throw_wrong_arity(std::size_t n) const;
 

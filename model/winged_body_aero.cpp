@@ -102,7 +102,6 @@ WingedBodyAero::WingedBodyAero(WingedBodyAeroParameters parameters) : p_(std::mo
   check_positive(p_.reference_span_m, "reference_span_m");
   check_positive(p_.reference_chord_m, "reference_chord_m");
   check_positive(p_.min_airspeed_m_s, "min_airspeed_m_s");
-  check_positive(p_.control_derivative_step_rad, "control_derivative_step_rad");
   if (!p_.mrc_body_m.allFinite()) throw std::invalid_argument("WingedBodyAero: mrc_body_m must be finite");
   check_unit_interval(p_.elevon_panel_share, "elevon_panel_share", false);
   check_unit_interval(p_.aileron_weight_outer, "aileron_weight_outer", true);
@@ -128,14 +127,12 @@ WingedBodyAero::WingedBodyAero(WingedBodyAeroParameters parameters) : p_(std::mo
   check_beta_sign_rule(p_.lateral_basic.Cl, "lateral basic Cl");
 }
 
-WingedBodyAeroCoefficients WingedBodyAero::build_up(double M, double a, double beta, double p_hat, double q_hat,
-                                                    double r_hat, const SurfaceDeflections& d) const {
-  WingedBodyAeroCoefficients c;
+WingedBodyLongitudinal WingedBodyAero::longitudinal(double M, double a, const SurfaceDeflections& d) const {
+  // Eq. 24, 25, 28: basic + four elevons + body flap + speed brake.
   const std::array<double, 4> elevons{d.inner_left_elevon_rad, d.inner_right_elevon_rad, d.outer_left_elevon_rad,
                                       d.outer_right_elevon_rad};
   const double sb = d.speed_brake_rad;
-
-  // Longitudinal, eq. 24, 25, 28: basic + four elevons + body flap + speed brake.
+  WingedBodyLongitudinal c;
   c.CL = lookup(p_.basic.CL, M, a);
   c.CD = lookup(p_.basic.CD, M, a);
   c.Cm = lookup(p_.basic.Cm, M, a);
@@ -151,27 +148,46 @@ WingedBodyAeroCoefficients WingedBodyAero::build_up(double M, double a, double b
           lookup(p_.speed_brake.CD, M, a, sb);
   c.Cm += p_.elevon_panel_share * elevon_Cm + lookup(p_.body_flap.Cm, M, a, d.body_flap_rad) +
           lookup(p_.speed_brake.Cm, M, a, sb);
+  return c;
+}
 
-  // Lateral-directional, eq. 26, 29, 30.
-  const double de_mean = 0.25 * (elevons[0] + elevons[1] + elevons[2] + elevons[3]);
+WingedBodyLateral WingedBodyAero::lateral(double M, double a, double beta, const SurfaceDeflections& d) const {
+  // Eq. 26, 29, 30 without the rate terms.
+  const double sb = d.speed_brake_rad;
+  const double de_mean =
+      0.25 * (d.inner_left_elevon_rad + d.inner_right_elevon_rad + d.outer_left_elevon_rad + d.outer_right_elevon_rad);
   const double da = p_.aileron_weight_outer * 0.5 * (d.outer_left_elevon_rad - d.outer_right_elevon_rad) +
                     p_.aileron_weight_inner * 0.5 * (d.inner_left_elevon_rad - d.inner_right_elevon_rad);
   const double dr = p_.rudder_share * (d.left_rudder_rad + d.right_rudder_rad);
   const double sign_beta = (beta > 0.0) - (beta < 0.0);
   const double abs_beta = std::abs(beta);
-  auto lateral = [&](const Table& basic, const Table& per_beta_e, const Table& per_beta_sb, const Table& ail,
-                     const Table& rud) {
+  auto term = [&](const Table& basic, const Table& per_beta_e, const Table& per_beta_sb, const Table& ail,
+                  const Table& rud) {
     return sign_beta * lookup(basic, M, a, abs_beta) +
            (lookup(per_beta_e, M, a, de_mean) + lookup(per_beta_sb, M, a, sb)) * beta +
            lookup(ail, M, a, de_mean) * da + lookup(rud, M, a, sb) * dr;
   };
-  c.CS = lateral(p_.lateral_basic.CY, p_.lateral_elevon_per_rad_beta.CY, p_.lateral_speed_brake_per_rad_beta.CY,
-                 p_.aileron_per_rad.CY, p_.rudder_per_rad.CY);
-  c.Cn = lateral(p_.lateral_basic.Cn, p_.lateral_elevon_per_rad_beta.Cn, p_.lateral_speed_brake_per_rad_beta.Cn,
-                 p_.aileron_per_rad.Cn, p_.rudder_per_rad.Cn);
-  c.Cl = lateral(p_.lateral_basic.Cl, p_.lateral_elevon_per_rad_beta.Cl, p_.lateral_speed_brake_per_rad_beta.Cl,
-                 p_.aileron_per_rad.Cl, p_.rudder_per_rad.Cl);
+  WingedBodyLateral c;
+  c.CS = term(p_.lateral_basic.CY, p_.lateral_elevon_per_rad_beta.CY, p_.lateral_speed_brake_per_rad_beta.CY,
+              p_.aileron_per_rad.CY, p_.rudder_per_rad.CY);
+  c.Cn = term(p_.lateral_basic.Cn, p_.lateral_elevon_per_rad_beta.Cn, p_.lateral_speed_brake_per_rad_beta.Cn,
+              p_.aileron_per_rad.Cn, p_.rudder_per_rad.Cn);
+  c.Cl = term(p_.lateral_basic.Cl, p_.lateral_elevon_per_rad_beta.Cl, p_.lateral_speed_brake_per_rad_beta.Cl,
+              p_.aileron_per_rad.Cl, p_.rudder_per_rad.Cl);
+  return c;
+}
 
+WingedBodyAeroCoefficients WingedBodyAero::build_up(double M, double a, double beta, double p_hat, double q_hat,
+                                                    double r_hat, const SurfaceDeflections& d) const {
+  const WingedBodyLongitudinal lon = longitudinal(M, a, d);
+  const WingedBodyLateral lat = lateral(M, a, beta, d);
+  WingedBodyAeroCoefficients c;
+  c.CL = lon.CL;
+  c.CD = lon.CD;
+  c.Cm = lon.Cm;
+  c.CS = lat.CS;
+  c.Cn = lat.Cn;
+  c.Cl = lat.Cl;
   // Rate damping (the p, q, r terms of eq. 28-30).
   c.Cl += lookup(p_.Clp, M) * p_hat + lookup(p_.Clr, M) * r_hat;
   c.Cn += lookup(p_.Cnp, M) * p_hat + lookup(p_.Cnr, M) * r_hat;
@@ -217,32 +233,70 @@ double WingedBodyAero::cm_about_cm(double mach, double alpha_rad, const SurfaceD
   return c.Cm + arm_body_m.cross(CF_body).y() / p_.reference_chord_m;
 }
 
+namespace {
+
+/// Central slope of a longitudinal table set along its deflection axis (2);
+/// a 0-D (constant) table has none.
+WingedBodyLongitudinal central_slopes(const LongitudinalTables& t, double M, double a, double delta) {
+  const std::array<double, 3> x{M, a, delta};
+  const auto slope = [&](const Table& table) {
+    return table.dimensions() == 3 ? table.central_slope(x, 2) : 0.0;
+  };
+  return {slope(t.CL), slope(t.CD), slope(t.Cm)};
+}
+
+}  // namespace
+
+double WingedBodyAero::pitch_moment_slope_about_cm(double alpha_rad, const WingedBodyLongitudinal& slope,
+                                                   const Eigen::Vector3d& cm_body_m) const {
+  // d/d(delta) of Cm + ((r_mrc - r_cm) x C_F).y / c, C_F = C_body_from_stability (-CD, CS, -CL):
+  // the y component does not involve CS.
+  const Eigen::Vector3d dCF_body = C_stability_from_body(alpha_rad).transpose() * Eigen::Vector3d(-slope.CD, 0.0, -slope.CL);
+  const Eigen::Vector3d arm_body_m = p_.mrc_body_m - cm_body_m;
+  return slope.Cm + arm_body_m.cross(dCF_body).y() / p_.reference_chord_m;
+}
+
+PitchControlDerivatives WingedBodyAero::pitch_control_slopes(double mach, double alpha_rad,
+                                                             const SurfaceDeflections& d,
+                                                             const Eigen::Vector3d& cm_body_m) const {
+  PitchControlDerivatives out;
+  // All four elevons together: k_e times the sum of each panel's slope (one
+  // look-up set when they share a deflection, as at zero).
+  const std::array<double, 4> elevons{d.inner_left_elevon_rad, d.inner_right_elevon_rad, d.outer_left_elevon_rad,
+                                      d.outer_right_elevon_rad};
+  WingedBodyLongitudinal e{0.0, 0.0, 0.0};
+  const bool equal = elevons[1] == elevons[0] && elevons[2] == elevons[0] && elevons[3] == elevons[0];
+  for (std::size_t i = 0; i < (equal ? 1U : 4U); ++i) {
+    const WingedBodyLongitudinal s = central_slopes(p_.elevon, mach, alpha_rad, elevons[i]);
+    const double n = equal ? 4.0 : 1.0;
+    e.CL += n * s.CL;
+    e.CD += n * s.CD;
+    e.Cm += n * s.Cm;
+  }
+  e.CL *= p_.elevon_panel_share;
+  e.CD *= p_.elevon_panel_share;
+  e.Cm *= p_.elevon_panel_share;
+  out.dCm_d_elevon_per_rad = pitch_moment_slope_about_cm(alpha_rad, e, cm_body_m);
+  out.dCm_d_body_flap_per_rad =
+      pitch_moment_slope_about_cm(alpha_rad, central_slopes(p_.body_flap, mach, alpha_rad, d.body_flap_rad), cm_body_m);
+  return out;
+}
+
 PitchControlDerivatives WingedBodyAero::pitch_control(double mach, double alpha_rad,
                                                       const SurfaceDeflections& deflections,
                                                       const Eigen::Vector3d& cm_body_m) const {
-  PitchControlDerivatives out;
+  PitchControlDerivatives out = pitch_control_slopes(mach, alpha_rad, deflections, cm_body_m);
   out.Cm_cm = cm_about_cm(mach, alpha_rad, deflections, cm_body_m, &out.CL, &out.CD);
-  const double h = p_.control_derivative_step_rad;
-  auto shifted_elevons = [&](double delta) {
-    SurfaceDeflections s = deflections;
-    s.inner_left_elevon_rad += delta;
-    s.inner_right_elevon_rad += delta;
-    s.outer_left_elevon_rad += delta;
-    s.outer_right_elevon_rad += delta;
-    return s;
-  };
-  auto shifted_flap = [&](double delta) {
-    SurfaceDeflections s = deflections;
-    s.body_flap_rad += delta;
-    return s;
-  };
-  out.dCm_d_elevon_per_rad = (cm_about_cm(mach, alpha_rad, shifted_elevons(h), cm_body_m, nullptr, nullptr) -
-                              cm_about_cm(mach, alpha_rad, shifted_elevons(-h), cm_body_m, nullptr, nullptr)) /
-                             (2.0 * h);
-  out.dCm_d_body_flap_per_rad = (cm_about_cm(mach, alpha_rad, shifted_flap(h), cm_body_m, nullptr, nullptr) -
-                                 cm_about_cm(mach, alpha_rad, shifted_flap(-h), cm_body_m, nullptr, nullptr)) /
-                                (2.0 * h);
   return out;
+}
+
+SurfaceEffectiveness WingedBodyAero::surface_effectiveness(double mach, double alpha_rad) const {
+  const std::array<double, 3> x{mach, alpha_rad, 0.0};
+  SurfaceEffectiveness e;
+  e.dCl_d_aileron_per_rad = lookup(p_.aileron_per_rad.Cl, mach, alpha_rad, 0.0);
+  e.dCn_d_rudder_per_rad = lookup(p_.rudder_per_rad.Cn, mach, alpha_rad, 0.0);
+  e.dCm_d_speed_brake_per_rad = p_.speed_brake.Cm.dimensions() == 3 ? p_.speed_brake.Cm.right_slope(x, 2) : 0.0;
+  return e;
 }
 
 }  // namespace rlvsim

@@ -110,9 +110,6 @@ struct WingedBodyAeroParameters {
   double aileron_weight_inner = 0.5;   ///< [-] w_inner in da, [0, 1]
   double rudder_share = 0.5;           ///< [-] k_r, share of each rudder, (0, 1]
   double min_airspeed_m_s = 1.0;       ///< [m/s] floor of V in p b/2V, q c/2V, r b/2V, > 0
-  /// [rad] central-difference step of pitch_control(); the tables are linear
-  /// within a cell, so any step inside the cell gives the exact slope, > 0
-  double control_derivative_step_rad = 1e-4;
 
   LongitudinalTables basic;        ///< (mach, alpha_rad)
   LongitudinalTables elevon;       ///< increments (mach, alpha_rad, elevon_rad), whole Shuttle elevon
@@ -145,6 +142,30 @@ struct WingedBodyAeroResult {
   AeroLoads loads;                          ///< [N, N m] F_body, M about the CM
 };
 
+/// The longitudinal coefficients (or their slopes) of eq. 24, 25, 28 without the rate term.
+struct WingedBodyLongitudinal {
+  double CL = 0.0;  ///< [-] lift, stability axes
+  double CD = 0.0;  ///< [-] drag, stability axes
+  double Cm = 0.0;  ///< [-] pitching moment about the MRC
+};
+
+/// The lateral-directional coefficients of eq. 26, 29, 30 without the rate terms.
+struct WingedBodyLateral {
+  double CS = 0.0;  ///< [-] side force
+  double Cn = 0.0;  ///< [-] yawing moment about the MRC
+  double Cl = 0.0;  ///< [-] rolling moment about the MRC
+};
+
+/// Surface derivatives at zero deflections (for the control allocation):
+/// the build-up is linear in da and dr, so the first two are table values.
+struct SurfaceEffectiveness {
+  double dCl_d_aileron_per_rad = 0.0;      ///< [1/rad] dCl/d(da) = Cl_da(M, alpha, 0)
+  double dCn_d_rudder_per_rad = 0.0;       ///< [1/rad] dCn/d(dr) = Cn_dr(M, alpha, 0)
+  /// [1/rad] dCm/d(speed brake) from the right at 0 (the flare opens from
+  /// closed): the slope of the first speed-brake cell
+  double dCm_d_speed_brake_per_rad = 0.0;
+};
+
 /// Pitching moment about the CM and its control derivatives at beta = 0 and
 /// zero rates (for trimming the point-mass mode).
 struct PitchControlDerivatives {
@@ -172,11 +193,23 @@ class WingedBodyAero {
                                 const Eigen::Vector3d& cm_body_m) const;
 
   /// Cm about the CM and its derivatives w.r.t. the elevons (all four
-  /// together) and the body flap, by central differences of
-  /// control_derivative_step_rad (exact inside a table cell; at a breakpoint,
-  /// the mean of the two cells' slopes; at a clamped edge, half the slope).
+  /// together) and the body flap: the tables' central slopes
+  /// (Table::central_slope: exact inside a cell, since the tables are linear
+  /// there; at a breakpoint the mean of the two cells' slopes; at a clamped
+  /// edge half the slope), i.e. the limit of a central difference.
   PitchControlDerivatives pitch_control(double mach, double alpha_rad, const SurfaceDeflections& deflections,
                                         const Eigen::Vector3d& cm_body_m) const;
+  /// The derivatives of pitch_control() alone (Cm_cm, CL, CD left at 0):
+  /// no build-up, a few table look-ups.
+  PitchControlDerivatives pitch_control_slopes(double mach, double alpha_rad, const SurfaceDeflections& deflections,
+                                               const Eigen::Vector3d& cm_body_m) const;
+  /// Aileron, rudder and speed-brake derivatives at zero deflections.
+  SurfaceEffectiveness surface_effectiveness(double mach, double alpha_rad) const;
+
+  /// Eq. 24, 25, 28 without the q term (the basic and increment tables only).
+  WingedBodyLongitudinal longitudinal(double mach, double alpha_rad, const SurfaceDeflections& d) const;
+  /// Eq. 26, 29, 30 without the p and r terms.
+  WingedBodyLateral lateral(double mach, double alpha_rad, double beta_rad, const SurfaceDeflections& d) const;
 
   const WingedBodyAeroParameters& parameters() const { return p_; }
 
@@ -184,6 +217,9 @@ class WingedBodyAero {
   /// Coefficients with the rates already normalised (p b/2V, q c/2V, r b/2V).
   WingedBodyAeroCoefficients build_up(double mach, double alpha_rad, double beta_rad, double p_hat,
                                       double q_hat, double r_hat, const SurfaceDeflections& d) const;
+  /// d(Cm about the CM)/d(delta) from the slopes of CL, CD, Cm about the MRC.
+  double pitch_moment_slope_about_cm(double alpha_rad, const WingedBodyLongitudinal& slope,
+                                     const Eigen::Vector3d& cm_body_m) const;
   /// Cm about the CM at beta = 0, zero rates.
   double cm_about_cm(double mach, double alpha_rad, const SurfaceDeflections& d,
                      const Eigen::Vector3d& cm_body_m, double* CL, double* CD) const;

@@ -2,6 +2,10 @@
 
 namespace rlvsim {
 
+namespace {
+constexpr double kTouchdownMarginInRise_m = 1.0;  ///< [m] see the touch-down guard
+}  // namespace
+
 std::vector<EventSpec> mission_event_specs_with_switches() {
   std::vector<EventSpec> e = mission_event_specs();
   e.push_back({"liftoff_aero_switch", EventDirection::kRising});
@@ -25,7 +29,13 @@ void mission_event_functions(const MissionEventModels& m, const MissionMode& mod
   set(MissionEvent::kMach3, f.air.mach - ca.speed_brake_mach_max);
   set(MissionEvent::kMach1p2, f.air.mach - ca.speed_brake_mach_min);
   set(MissionEvent::kRudderEnable, f.air.alpha_rad - ca.rudder_alpha_max_rad);
-  set(MissionEvent::kTouchdown, f.geodetic.altitude_m - m.config.stop.ground_altitude_m.value_or(0.0));
+  // Touch down. During the vertical rise the guard sits 1 m below the ground:
+  // just after lift-off the vehicle may sink by round-off (the pad's held-down
+  // motion ends with thrust = weight, not with a climb), which must not end
+  // the run; a failed ascent still ends there.
+  const double ground_m = m.config.stop.ground_altitude_m.value_or(0.0);
+  set(MissionEvent::kTouchdown,
+      f.geodetic.altitude_m - ground_m + (mode.phase == MissionPhase::kVerticalRise ? kTouchdownMarginInRise_m : 0.0));
   set(MissionEvent::kBoosterImpact, s.booster_altitude_m);
   g[kLiftoffAeroSwitchEvent] =
       m.liftoff_aero.switch_g(s.time_since_liftoff_s, f.geodetic.altitude_m - m.pad_altitude_m);

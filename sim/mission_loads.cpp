@@ -35,10 +35,6 @@ SurfaceDeflections MissionLoads::aero_deflections(const SurfaceCommands& d) {
   return a;
 }
 
-WingedBodyAeroCoefficients MissionLoads::coefficients(const AirData& air, const SurfaceDeflections& d) const {
-  return winged_body_.coefficients(air, Eigen::Vector3d::Zero(), d);
-}
-
 StackLoads MissionLoads::stack(AscentAeroMode mode, const AirData& air, const Eigen::Vector3d& cm,
                                const SurfaceCommands& d) const {
   const WingedBodyAeroParameters& wb = winged_body_.parameters();
@@ -50,7 +46,8 @@ StackLoads MissionLoads::stack(AscentAeroMode mode, const AirData& air, const Ei
   // (Exactly zero with both outer elevons at zero: the table look-ups are skipped.)
   const double dCl = (d.outer_elevon_left_rad == 0.0 && d.outer_elevon_right_rad == 0.0)
                          ? 0.0
-                         : coefficients(air, roll_only).Cl - coefficients(air, SurfaceDeflections{}).Cl;
+                         : winged_body_.lateral(air.mach, air.alpha_rad, air.beta_rad, roll_only).Cl -
+                               winged_body_.lateral(air.mach, air.alpha_rad, air.beta_rad, SurfaceDeflections{}).Cl;
   const double RM = qbar * wb.reference_area_m2 * wb.reference_span_m * dCl;
   StackLoads out;
   out.total = ascent_aero_loads(mode, liftoff_, small_alpha_, air, cm, RM);
@@ -80,18 +77,12 @@ ControlEffectiveness MissionLoads::effectiveness(bool stacked, const AirData& ai
   const WingedBodyAeroParameters& wb = winged_body_.parameters();
   const double qbar = air.dynamic_pressure_Pa;
   const double qS = qbar * wb.reference_area_m2;
-  const auto coeff = [&](const SurfaceDeflections& d) { return coefficients(air, d); };
   ControlEffectiveness E;
-  // Surface effectiveness by central differences of the aero tables.
-  constexpr double h = 1e-3;  // [rad] difference step: well inside every table cell (1-5 deg)
-  {
-    SurfaceDeflections p, m;
-    p.outer_left_elevon_rad = h;
-    p.outer_right_elevon_rad = -h;
-    m.outer_left_elevon_rad = -h;
-    m.outer_right_elevon_rad = h;
-    E.outer_elevon_roll = qS * wb.reference_span_m * (coeff(p).Cl - coeff(m).Cl) / (2 * h);
-  }
+  // Surface effectiveness: derivatives of the aero build-up at zero
+  // deflections, from the tables' slopes (model/winged_body_aero.h).
+  const SurfaceEffectiveness s = winged_body_.surface_effectiveness(air.mach, air.alpha_rad);
+  // Outer elevons differentially (left +x, right -x): da = w_outer x.
+  E.outer_elevon_roll = qS * wb.reference_span_m * wb.aileron_weight_outer * s.dCl_d_aileron_per_rad;
   if (stacked) {
     const double N_delta = qbar * mission_.fins.area_m2 * mission_.fins.normal_force_slope_per_rad;
     const double lever = mission_.fins.station_m - cm.x();
@@ -100,19 +91,16 @@ ControlEffectiveness MissionLoads::effectiveness(bool stacked, const AirData& ai
     E.sitvc_pitch = -thrust_N * nozzle_arm_x_m;
     E.sitvc_yaw = E.sitvc_pitch;
   } else {
-    const PitchControlDerivatives pc = winged_body_.pitch_control(air.mach, air.alpha_rad, SurfaceDeflections{}, cm);
+    const PitchControlDerivatives pc =
+        winged_body_.pitch_control_slopes(air.mach, air.alpha_rad, SurfaceDeflections{}, cm);
     E.body_flap_pitch = qS * wb.reference_chord_m * pc.dCm_d_body_flap_per_rad;
     // pc.dCm_d_elevon is for all four elevons together: half for each pair.
     E.inner_elevon_pitch = 0.5 * qS * wb.reference_chord_m * pc.dCm_d_elevon_per_rad;
     E.outer_elevon_pitch = E.inner_elevon_pitch;
-    SurfaceDeflections p, m;
-    p.speed_brake_rad = 2 * h;  // total flare 2 x flare
-    m.speed_brake_rad = 0.0;
-    E.speed_brake_pitch = qS * wb.reference_chord_m * (coeff(p).Cm - coeff(m).Cm) / h;
-    SurfaceDeflections rp, rm;  // both rudders trailing edge right (+) = aero trailing edge left (-)
-    rp.left_rudder_rad = rp.right_rudder_rad = -h;
-    rm.left_rudder_rad = rm.right_rudder_rad = h;
-    E.rudder_yaw = qS * wb.reference_span_m * (coeff(rp).Cn - coeff(rm).Cn) / (2 * h);
+    // Flare x of each rudder opens the speed brake by a total of 2 x.
+    E.speed_brake_pitch = qS * wb.reference_chord_m * 2.0 * s.dCm_d_speed_brake_per_rad;
+    // Both rudders trailing edge right by x (+) = aero trailing edge left -x: dr = -2 k_r x.
+    E.rudder_yaw = qS * wb.reference_span_m * -2.0 * wb.rudder_share * s.dCn_d_rudder_per_rad;
   }
   return E;
 }

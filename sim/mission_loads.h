@@ -18,8 +18,10 @@
 //                 and the fin-tip forces (four fins, "plus" or "cross").
 //   winged body   eq. 23-30 about the CM.
 // Effectiveness [N m/rad] (what the allocator needs): fins and SITVC for the
-// stack, surface derivatives of the tables by central differences for the
-// winged body. Pure: every method is const.
+// stack, surface derivatives of the winged body from the tables' slopes at
+// zero deflections (the tables are linear within a cell: the slopes are
+// exact; at a breakpoint the mean of the two cells', as a central difference
+// would give). Pure: every method is const.
 
 #include <array>
 
@@ -75,8 +77,6 @@ class MissionLoads {
                                      double thrust_N, double nozzle_arm_x_m) const;
 
  private:
-  WingedBodyAeroCoefficients coefficients(const AirData& air, const SurfaceDeflections& d) const;
-
   const MissionConfig& mission_;
   const AscentAero& small_alpha_;
   const LiftoffNodalAero& liftoff_;

@@ -74,6 +74,12 @@ MissionSystem::MissionSystem(const SimConfig& config)
   elevon_outer_right_ = index("elevon_outer_right");
   rudder_left_ = index("rudder_left");
   rudder_right_ = index("rudder_right");
+  // /solver/absolute_tolerance: any state block by name, or a prefix with '*'.
+  for (const auto& [pattern, tolerance] : config.absolute_tolerance) {
+    if (layout_.set_absolute_tolerance(pattern, tolerance) == 0 && pattern.back() != '*') {
+      throw std::runtime_error("config error: /solver/absolute_tolerance/" + pattern + ": no state block of that name");
+    }
+  }
   events_ = make_event_specs(actuators_);
   std::vector<std::string> actuator_names;
   for (std::size_t k = 0; k < actuators_.size(); ++k) actuator_names.push_back(actuators_.actuator(k).name());
@@ -104,7 +110,7 @@ DescentGuidanceInputs MissionSystem::descent_inputs(const MissionSignals& s) con
   AirData a = f.air;
   a.alpha_rad = descent_guidance_.scheduled_alpha_rad(f.air.mach);
   a.beta_rad = 0.0;
-  const auto c = winged_body_aero_.coefficients(a, Eigen::Vector3d::Zero(), SurfaceDeflections{});
+  const WingedBodyLongitudinal c = winged_body_aero_.longitudinal(a.mach, a.alpha_rad, SurfaceDeflections{});
   in.lift_to_drag = c.CD > 0.0 ? c.CL / c.CD : 0.0;
   in.load_factor = s.load_factor;
   in.heat_flux_W_m2 = s.heat_flux_W_m2;

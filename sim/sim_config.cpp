@@ -261,8 +261,12 @@ void parse_solver(const ConfigNode& n, SimConfig& c) {
   }
   c.quaternion_norm_gain_1_s = n.in_range("quaternion_norm_gain_1_s", 0.0, 100.0, 1.0);
   if (const auto tol = n.optional_child("absolute_tolerance")) {
-    tol->expect_only({"position_eci", "velocity_eci", "q_eci_to_body", "omega_body", "mass"});
+    // Keys: state block names, or a prefix with '*' (the mission checks
+    // them against its layout; the rigid-body keys apply to every system).
     for (const std::string& key : tol->keys()) {
+      const bool valid = !key.empty() && key.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_*") == std::string::npos &&
+                         key.find('*') >= key.size() - 1;
+      if (!valid) throw ConfigError(tol->path() + "/" + key, "expected a state block name, or a prefix followed by *");
       c.absolute_tolerance[key] = tol->in_range(key, 1e-15, 1e6);
     }
   }

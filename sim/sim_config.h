@@ -16,7 +16,8 @@
 //   initial   {latitude_rad, longitude_rad, altitude_m, velocity_ned_m_s, euler_ned_rad,
 //              omega_body_rad_s, omega_relative_to: eci | ecef}
 //   solver    {integrator, rtol, max_step_s, fixed_step_s, max_steps, max_order,
-//              quaternion_norm_gain_1_s, absolute_tolerance{<block>: value}}
+//              quaternion_norm_gain_1_s, absolute_tolerance{<block>: value}} (in the mission any
+//              state block, or a prefix with *, e.g. "actuator_*"; elsewhere the rigid-body blocks)
 //   output    {interval_s}
 //   stop      {time_s, ground_altitude_m (optional: stop at ground impact)}
 //   fault     {signal, time_s}   fault injection for reliability tests (optional)

@@ -64,3 +64,18 @@ TEST_CASE("the first non-finite component is reported by block and index") {
   y[5] = std::numeric_limits<double>::quiet_NaN();
   CHECK(layout.first_non_finite(y) == "omega_body[2] is nan");
 }
+
+TEST_CASE("absolute tolerances are set by block name or by a prefix with a star") {
+  StateLayout layout;
+  layout.add_block("position_eci", 3, "m", 1e-4);
+  layout.add_block("actuator_fin_1", 2, "rad, rad/s", 1e-9);
+  layout.add_block("actuator_fin_2", 2, "rad, rad/s", 1e-9);
+  CHECK(layout.set_absolute_tolerance("actuator_*", 1e-6) == 2);
+  CHECK(layout.set_absolute_tolerance("position_eci", 1e-3) == 1);
+  CHECK(layout.set_absolute_tolerance("gyro_rate", 1e-3) == 0);
+  const auto tol = layout.absolute_tolerances();
+  CHECK(tol[0] == 1e-3);
+  CHECK(tol[3] == 1e-6);
+  CHECK(tol[6] == 1e-6);
+  CHECK_THROWS_AS(layout.set_absolute_tolerance("actuator_*", 0.0), std::invalid_argument);
+}

@@ -335,3 +335,46 @@ TEST_CASE("edge policy words parse and print both ways") {
 }
 
 }  // namespace rlvsim
+
+namespace rlvsim {
+namespace {
+
+// Slopes along one axis. Truth: for f = a + b x + c y + d x y sampled on the
+// grid, the slope along x in any cell is b + d y exactly (the interpolant is
+// f itself); for a function with a kink at a breakpoint, the one-sided slopes
+// are those of the two cells and the central slope their mean; beyond a
+// clamped end the function is flat.
+TEST_CASE("right, left and central slopes are the cell slopes of the interpolant") {
+  const auto f = [](double x, double y) { return 0.7 - 1.3 * x + 0.4 * y + 2.1 * x * y; };
+  std::vector<double> v;
+  for (double x : kGridX) {
+    for (double y : kGridY) v.push_back(f(x, y));
+  }
+  const Table bilinear("bilinear", {{"x", kGridX}, {"y", kGridY}}, v);
+  for (double x : {-1.7, -0.2, 0.0, 0.3, 1.0, 3.9}) {
+    for (double y : {0.1, 0.6, 2.2}) {
+      const std::array<double, 2> p{x, y};
+      CHECK(bilinear.right_slope(p, 0) == doctest::Approx(-1.3 + 2.1 * y).epsilon(1e-12));
+      CHECK(bilinear.left_slope(p, 0) == doctest::Approx(-1.3 + 2.1 * y).epsilon(1e-12));
+      CHECK(bilinear.central_slope(p, 1) == doctest::Approx(0.4 + 2.1 * x).epsilon(1e-12));
+    }
+  }
+  // |x| on {-1, 0, 2}: slopes -1 and +1, kink at 0; clamped outside.
+  const Table kink("kink", {{"x", {-1.0, 0.0, 2.0}}}, {1.0, 0.0, 2.0});
+  const std::array<double, 1> at0{0.0}, mid{1.0}, low{-1.0}, beyond{3.0};
+  CHECK(kink.right_slope(at0, 0) == 1.0);
+  CHECK(kink.left_slope(at0, 0) == -1.0);
+  CHECK(kink.central_slope(at0, 0) == 0.0);
+  CHECK(kink.central_slope(mid, 0) == 1.0);
+  CHECK(kink.right_slope(low, 0) == -1.0);
+  CHECK(kink.left_slope(low, 0) == 0.0);      // flat below the clamped end
+  CHECK(kink.central_slope(low, 0) == -0.5);  // half the end cell's slope
+  CHECK(kink.central_slope(beyond, 0) == 0.0);
+  const Table extrapolated("kink", {{"x", {-1.0, 0.0, 2.0}, EdgePolicy::kExtrapolate}}, {1.0, 0.0, 2.0});
+  CHECK(extrapolated.central_slope(beyond, 0) == 1.0);
+  const std::array<double, 1> nan{std::numeric_limits<double>::quiet_NaN()};
+  CHECK(std::isnan(kink.central_slope(nan, 0)));
+}
+
+}  // namespace
+}  // namespace rlvsim

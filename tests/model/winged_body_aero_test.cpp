@@ -415,3 +415,59 @@ TEST_CASE("A table in degrees or a side force at zero sideslip is refused with t
 }
 
 }  // namespace rlvsim
+
+namespace rlvsim {
+namespace {
+
+// The analytic surface derivatives (table slopes) against central differences
+// of the whole build-up at zero deflections, over flight conditions between
+// and on breakpoints. The difference step 1e-4 rad lies inside every
+// deflection cell (>= 5 deg), so a central difference is exact up to
+// rounding, ~eps |C| / h ~ 1e-12 per coefficient: kFiniteDifference.
+TEST_CASE("surface_effectiveness and pitch_control_slopes equal central differences of the build-up") {
+  const WingedBodyAero model = shipped_model();
+  const WingedBodyAeroParameters& p = model.parameters();
+  const double h = 1e-4;
+  const Eigen::Vector3d cm = p.mrc_body_m + Eigen::Vector3d(0.2, 0.0, 0.05);
+  for (double mach : {0.4, 0.9, 1.2, 2.3, 5.0, 7.7}) {
+    for (double alpha_deg : {-3.0, 0.0, 7.3, 20.0, 29.5, 40.0}) {
+      const double a = alpha_deg * kRadPerDeg;
+      const AirData air = air_at(mach, alpha_deg);
+      const auto C = [&](const SurfaceDeflections& d) { return model.coefficients(air, kNoRates, d); };
+      const SurfaceEffectiveness e = model.surface_effectiveness(mach, a);
+      SurfaceDeflections plus, minus;
+      // Differentially (left +h, right -h), as the allocation moves them: the mean deflection stays 0.
+      plus.outer_left_elevon_rad = minus.outer_right_elevon_rad = h;
+      minus.outer_left_elevon_rad = plus.outer_right_elevon_rad = -h;
+      const double da = p.aileron_weight_outer * h;
+      CHECK(e.dCl_d_aileron_per_rad ==
+            doctest::Approx((C(plus).Cl - C(minus).Cl) / (2 * da)).epsilon(kFiniteDifference).scale(1.0));
+      SurfaceDeflections rp, rm;
+      rp.left_rudder_rad = h;
+      rm.left_rudder_rad = -h;
+      const double dr = p.rudder_share * h;
+      CHECK(e.dCn_d_rudder_per_rad ==
+            doctest::Approx((C(rp).Cn - C(rm).Cn) / (2 * dr)).epsilon(kFiniteDifference).scale(1.0));
+      SurfaceDeflections sb;
+      sb.speed_brake_rad = h;
+      CHECK(e.dCm_d_speed_brake_per_rad ==
+            doctest::Approx((C(sb).Cm - C(SurfaceDeflections{}).Cm) / h).epsilon(kFiniteDifference).scale(1.0));
+
+      const PitchControlDerivatives pc = model.pitch_control_slopes(mach, a, SurfaceDeflections{}, cm);
+      const auto cm_at = [&](double elevons, double flap) {
+        SurfaceDeflections d;
+        d.inner_left_elevon_rad = d.inner_right_elevon_rad = d.outer_left_elevon_rad = d.outer_right_elevon_rad =
+            elevons;
+        d.body_flap_rad = flap;
+        return model.pitch_control(mach, a, d, cm).Cm_cm;
+      };
+      CHECK(pc.dCm_d_elevon_per_rad ==
+            doctest::Approx((cm_at(h, 0) - cm_at(-h, 0)) / (2 * h)).epsilon(kFiniteDifference).scale(1.0));
+      CHECK(pc.dCm_d_body_flap_per_rad ==
+            doctest::Approx((cm_at(0, h) - cm_at(0, -h)) / (2 * h)).epsilon(kFiniteDifference).scale(1.0));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rlvsim
