@@ -10,9 +10,13 @@
 //   rlvsim compare RUN.h5 REFERENCE.h5 [--markdown FILE] [--json FILE] [--plot DIR]
 //   rlvsim --help | --version
 //
-// Exit codes: 0 success, 1 run or output failure, 2 bad config or arguments.
+// Exit codes: 0 success, 1 run or output failure, 2 bad config or arguments,
+// 130 (143) run interrupted by SIGINT (SIGTERM): the file is complete up to then.
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <atomic>
 
 #include <cstdlib>
 #include <filesystem>
@@ -39,6 +43,22 @@
 #include "sim/trajectory_comparison.h"
 
 namespace {
+
+/// Set by the SIGINT/SIGTERM handler, polled by the integrator between steps.
+std::atomic<int> g_interrupt_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free);
+
+extern "C" void on_interrupt(int signal_number) { g_interrupt_signal.store(signal_number); }
+
+/// Ctrl-C (or SIGTERM) ends the run cleanly; a second one kills at once (SA_RESETHAND).
+void install_interrupt_handlers() {
+  struct sigaction action {};
+  action.sa_handler = on_interrupt;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESETHAND;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
 
 int command_check(const std::string& config_path) {
   try {
@@ -180,6 +200,8 @@ int main(int argc, char** argv) {
     options.overrides.fixed_step_s = step;
     options.overrides.output_rate_hz = rate;
     options.show_progress = isatty(STDOUT_FILENO) != 0;
+    options.interrupt_signal = &g_interrupt_signal;
+    install_interrupt_handlers();
     rlvsim::JobResult r;
     if (run_config.empty()) {
       std::cout << "default job: " << rlvsim::kDefaultConfigName << '\n';

@@ -50,7 +50,15 @@ int run_optimize_command(const OptimizeOptions& o) {
       base = std::filesystem::absolute(std::filesystem::path(o.config)).parent_path().string();
       source = o.config;
     }
-    if (o.max_evaluations > 0) j["optimize"]["max_evaluations"] = o.max_evaluations;
+    if (o.max_evaluations > 0) {
+      // /optimize may name a file beside the config: inline it to override one key.
+      if (j.contains("optimize") && j["optimize"].is_string()) {
+        std::filesystem::path file(j["optimize"].get<std::string>());
+        if (file.is_relative()) file = std::filesystem::path(base) / file;
+        j["optimize"] = read_json_file(file.string());
+      }
+      j["optimize"]["max_evaluations"] = o.max_evaluations;
+    }
   } catch (const std::exception& e) {
     std::cerr << e.what() << '\n';
     return 2;
