@@ -4,6 +4,7 @@
 // of them: the NESC 6-DOF system and the WBRV mission.
 
 #include <span>
+#include <string>
 #include <vector>
 
 #include "io/hdf5_writer.h"
@@ -22,6 +23,17 @@ class RecordableSystem : public OdeSystem {
   virtual void signal_row(double t, std::span<const double> y, std::span<double> row) const = 0;
   /// Initial state of the run.
   virtual std::vector<double> initial_state() const = 0;
+
+  /// "<block>[k]" (or "<block>" for a scalar block) from the layout, for
+  /// the integrators' failure messages.
+  std::string component_name(std::size_t i) const override {
+    for (const auto& b : layout().blocks()) {
+      if (i >= b.offset && i < b.offset + b.size) {
+        return b.size == 1 ? b.name : b.name + "[" + std::to_string(i - b.offset) + "]";
+      }
+    }
+    return OdeSystem::component_name(i);
+  }
 };
 
 }  // namespace rlvsim

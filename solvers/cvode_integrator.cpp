@@ -64,14 +64,21 @@ int rhs_callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
     const RhsStatus status = data.system->rhs(t, y_span, ydot_span);
     if (status == RhsStatus::kRecoverable) return 1;
     if (status != RhsStatus::kOk) {
-      data.record_failure("right-hand side returned kFatal", t, y_span);
+      std::string what = "right-hand side returned kFatal";
+      for (std::size_t i = 0; i < ydot_span.size(); ++i) {
+        if (!std::isfinite(ydot_span[i])) {
+          what += fmt::format(" (first non-finite derivative: {})", data.system->component_name(i));
+          break;
+        }
+      }
+      data.record_failure(std::move(what), t, y_span);
       return -1;
     }
     for (std::size_t i = 0; i < ydot_span.size(); ++i) {
       if (!std::isfinite(ydot_span[i])) {
         data.record_failure(
-            fmt::format("right-hand side returned a non-finite derivative ydot[{}] = {}", i,
-                        ydot_span[i]),
+            fmt::format("right-hand side returned a non-finite derivative of {} (ydot[{}] = {})",
+                        data.system->component_name(i), i, ydot_span[i]),
             t, y_span);
         return -1;
       }
@@ -306,6 +313,7 @@ class CvodeRun {
     std::string message = fmt::format("t = {:.10g} s, phase {}: {} ({})", t_fail,
                                       system_.phase_name(), what, flag_name(flag));
     if (callback_failed) message += "; " + data_.callback_failure;
+    if (!callback_failed) message += worst_component();
     if (result_.warnings.size() > warnings_at_last_row_) {
       // The first warning since the last row tells how the trouble began.
       const std::size_t count = result_.warnings.size() - warnings_at_last_row_;
@@ -323,6 +331,46 @@ class CvodeRun {
     result_.success = false;
     result_.t_end = t_ret;
     result_.message = std::move(message);
+    return std::move(result_);
+  }
+
+  /// "; largest weighted local error in <component>": the state component
+  /// that limits the step (CVODE guide: CVodeGetErrWeights x CVodeGetEstLocalErrors
+  /// after a failure). Empty if CVODE cannot say.
+  std::string worst_component() {
+    void* mem = cvode_.get();
+    const std::size_t n = system_.size();
+    NVectorHandle local_error = make_serial_vector(n, context_.get());
+    if (CVodeGetErrWeights(mem, work_.get()) != CV_SUCCESS ||
+        CVodeGetEstLocalErrors(mem, local_error.get()) != CV_SUCCESS) {
+      return {};
+    }
+    const std::span<const double> w = as_span(work_.get());
+    const std::span<const double> e = as_span(local_error.get());
+    std::size_t worst = n;
+    double largest = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double weighted = std::abs(w[i] * e[i]);
+      if (std::isfinite(weighted) && weighted > largest) {
+        largest = weighted;
+        worst = i;
+      }
+    }
+    if (worst == n) return {};
+    return fmt::format("; largest weighted local error in state {} ({:.3g})",
+                       system_.component_name(worst), largest);
+  }
+
+  /// The sink asked to stop: final row at t, the state there in y_.
+  RunResult interrupt(double t) {
+    const std::span<const double> y_now = as_span(y_vec_.get());
+    std::copy(y_now.begin(), y_now.end(), y_.begin());
+    grid_->emit_final(t, [&](double t_end) { emit_row(t_end, y_); });
+    add_counters();
+    result_.success = false;
+    result_.interrupted = true;
+    result_.t_end = t;
+    result_.message = fmt::format("t = {:.10g} s, phase {}: interrupted", t, system_.phase_name());
     return std::move(result_);
   }
 
@@ -347,6 +395,7 @@ class CvodeRun {
     std::vector<double> y_event;
 
     while (!time_reached(t, t_final_)) {
+      if (sink_.stop_requested()) return interrupt(t);
       const double t_stop = next < discontinuities.size() ? discontinuities[next] : t_final_;
       check_setup(CVodeSetStopTime(mem, t_stop), "CVodeSetStopTime");
       const long steps_before = steps_taken();

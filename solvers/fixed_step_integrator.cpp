@@ -93,8 +93,8 @@ class FixedStepRun {
       if (!std::isfinite(ydot[i])) {
         throw StepFailure{"RHS_NONFINITE",
                           fmt::format("right-hand side returned a non-finite derivative "
-                                      "ydot[{}] = {}",
-                                      i, ydot[i]),
+                                      "of {} (ydot[{}] = {})",
+                                      system_.component_name(i), i, ydot[i]),
                           t, y};
       }
     }
@@ -263,6 +263,14 @@ class FixedStepRun {
     std::vector<std::size_t> fired;
 
     while (!time_reached(t_a_, t_final_)) {
+      if (sink_.stop_requested()) {  // end at the last accepted step
+        y_ = y_a_;
+        grid_->emit_final(t_a_, [&](double t_end) { emit_row(t_end, y_); });
+        result_.interrupted = true;
+        result_.t_end = t_a_;
+        result_.message = fmt::format("t = {:.10g} s, phase {}: interrupted", t_a_, system_.phase_name());
+        return std::move(result_);
+      }
       const bool target_is_discontinuity = next < discontinuities.size();
       const double t_target = target_is_discontinuity ? discontinuities[next] : t_final_;
       double t_b = t_sequence_ + static_cast<double>(steps_in_sequence_ + 1) * h_;

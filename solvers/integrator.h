@@ -54,6 +54,7 @@ struct SolverStats {
 struct RunResult {
   bool success = false;
   bool stopped_by_event = false;  ///< an event handler returned kStop
+  bool interrupted = false;       ///< the sink's stop_requested() ended the run (success = false)
   double t_end = 0.0;             ///< [s] time reached
   std::string message;            ///< on failure: time, phase, signal and solver flag
   SolverStats stats;
@@ -83,9 +84,15 @@ struct RunResult {
 ///   a change of the enabled set: restart at (t_r, handled state). A handler
 ///   that changes y must return kResetState or kStop; changing y and returning
 ///   kContinue throws std::runtime_error (the change would otherwise be lost).
+/// - Interruption: sink.stop_requested() is polled before every step; when it
+///   is true the run ends at the current time t with a final row there,
+///   success = false, interrupted = true, message "t = <t> s, phase <phase>:
+///   interrupted".
 /// - Failure (solver error, fatal or non-finite right-hand side, exception from
 ///   rhs() or event_functions()): success = false and message
-///   "t = <t> s, phase <phase>: <what failed> (<flag>)[: <system.diagnose()>]";
+///   "t = <t> s, phase <phase>: <what failed> (<flag>)[: <system.diagnose()>]",
+///   naming system.component_name() of the offending derivative or, for CVODE
+///   step failures, of the largest weighted local error;
 ///   rows already emitted stay emitted, y holds the last good state. An
 ///   exception thrown by handle_event() or by the sink propagates unchanged.
 /// - Invalid arguments (y.size() != system.size(), t_final < t0, non-finite

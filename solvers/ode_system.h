@@ -81,6 +81,9 @@ class OdeSystem {
 
   /// Name of the current discrete phase, for messages and progress.
   virtual std::string phase_name() const { return "flight"; }
+
+  /// Name of state component i for failure messages (e.g. "velocity_eci[1]").
+  virtual std::string component_name(std::size_t i) const { return "y[" + std::to_string(i) + "]"; }
 };
 
 /// Receives the dense output of a run.
@@ -91,6 +94,10 @@ class OutputSink {
   virtual void on_output(double t, std::span<const double> y) = 0;
   /// An event located at time t, y the state before the handler ran.
   virtual void on_event(const std::string& name, double t, std::span<const double> y) = 0;
+  /// Polled by the integrators between steps (e.g. a Ctrl-C flag). true ends
+  /// the run at the end of the last step: a final row there, then
+  /// RunResult::interrupted. Must be cheap and must not touch the system.
+  virtual bool stop_requested() const { return false; }
 };
 
 }  // namespace rlvsim
