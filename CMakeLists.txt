@@ -11,8 +11,20 @@ endif()
 
 option(RLVSIM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 if(RLVSIM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # No recovery: an UBSan finding aborts the test that hit it, so it cannot pass silently.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+# libFuzzer target fuzz/config_fuzzer (clang only; scripts/run_fuzz.sh). Every
+# library is instrumented for coverage, ASan and UBSan; with RLVSIM_SANITIZE in
+# the same build folder the test suite shares those libraries.
+option(RLVSIM_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+if(RLVSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RLVSIM_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
 # ---- Dependencies: Debian 12 packages only, no downloads --------------------
@@ -127,6 +139,14 @@ foreach(src ${RLVSIM_BENCH_SOURCES})
   target_link_libraries(${name} PRIVATE rlvsim_sim CLI11::CLI11)
   target_compile_definitions(${name} PRIVATE RLVSIM_SOURCE_DIR_BENCH="${CMAKE_SOURCE_DIR}")
 endforeach()
+
+# ---- Fuzz targets (RLVSIM_FUZZ; not part of the test suite) ----------------------
+if(RLVSIM_FUZZ)
+  add_executable(config_fuzzer ${CMAKE_SOURCE_DIR}/fuzz/config_fuzzer.cpp)
+  target_link_libraries(config_fuzzer PRIVATE rlvsim_sim)
+  target_link_options(config_fuzzer PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(config_fuzzer PRIVATE RLVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()
 
 # ---- Tests: one doctest executable per test file, mirrored tree -----------------
 enable_testing()

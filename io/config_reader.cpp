@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,31 @@ namespace {
 using nlohmann::json;
 
 std::string display_path(const std::string& path) { return path.empty() ? "/" : path; }
+
+/// Text with control characters escaped as in JSON (\n, \t, \u0001), so
+/// that a message stays on one line whatever the keys and values hold.
+std::string one_line(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (u < 0x20 || u == 0x7f) {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += "\\u00";
+      out += kHex[u >> 4];
+      out += kHex[u & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
 
 /// Shortest decimal text that reads back as the same double.
 std::string format_number(double value) {
@@ -151,7 +177,7 @@ std::vector<double> read_number_array(const json& v, const std::string& path,
 // ---- ConfigError --------------------------------------------------------------
 
 ConfigError::ConfigError(std::string path, std::string message)
-    : std::runtime_error("config error: " + display_path(path) + ": " + message),
+    : std::runtime_error("config error: " + one_line(display_path(path)) + ": " + one_line(message)),
       path_(std::move(path)),
       message_(std::move(message)) {}
 
@@ -469,6 +495,13 @@ nlohmann::json read_json_file(const std::string& path) {
   }
   if (std::filesystem::is_directory(path, ec)) {
     throw ConfigError(path, "cannot open file: it is a directory");
+  }
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw ConfigError(path, "cannot open file: not a regular file (a device, pipe or socket)");
+  }
+  constexpr std::uintmax_t kMaxBytes = 64u << 20;
+  if (std::filesystem::file_size(path, ec) > kMaxBytes) {
+    throw ConfigError(path, "cannot open file: larger than 64 MiB, which is no config");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, "cannot open file for reading");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -99,6 +100,14 @@ CsvTable read(const std::string& path, const std::vector<std::string>* wanted) {
   }
   if (std::filesystem::is_directory(path, ec)) {
     throw std::runtime_error(path + ": cannot open CSV file: it is a directory");
+  }
+  // A device (/dev/zero), pipe or socket could block or never end.
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw std::runtime_error(path + ": cannot open CSV file: not a regular file (a device, pipe or socket)");
+  }
+  constexpr std::uintmax_t kMaxBytes = 1u << 30;
+  if (std::filesystem::file_size(path, ec) > kMaxBytes) {
+    throw std::runtime_error(path + ": cannot open CSV file: larger than 1 GiB");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open CSV file for reading");

@@ -25,7 +25,8 @@
 //    '/x/y.h5', errno = 2, error message = 'No such file or directory' ..."),
 //    or "" if none; forgets it. Recorded when the failing API call returns, so
 //    it survives the H5?close calls that RAII makes while unwinding (each API
-//    call clears HDF5's own error stack on entry).
+//    call clears HDF5's own error stack on entry). Its first call also calls
+//    H5dont_atexit() (see there why).
 //  - hdf5_lock_hint(reason): for a reason that says HDF5 could not lock the
 //    file, a hint on what to do (another program holds it, or the file system
 //    has no locks: HDF5_USE_FILE_LOCKING); "" otherwise.
@@ -106,6 +107,11 @@ inline herr_t record_hdf5_error(hid_t error_stack, void* /*client_data*/) {
 
 /// Stops HDF5 from printing its error stack on this thread; records the reason instead.
 inline void silence_hdf5_error_printing() {
+  // No library shutdown at exit: after a failed H5Fclose (disk full) HDF5
+  // 1.10's atexit handler closes the half-closed file again and crashes
+  // (SIGSEGV in H5F__close_cb). Effective only before the library's first
+  // use, which every rlvsim HDF5 entry point reaches through here.
+  [[maybe_unused]] static const bool no_atexit = (H5dont_atexit(), true);
   detail::last_hdf5_error_reason.clear();
   H5Eset_auto2(H5E_DEFAULT, &detail::record_hdf5_error, nullptr);
 }

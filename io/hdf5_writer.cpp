@@ -1,5 +1,7 @@
 #include "io/hdf5_writer.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <array>
 #include <filesystem>
@@ -168,8 +170,35 @@ void TrajectoryWriter::append_row(std::span<const double> row) {
   if (rows_written() % block_rows_ == 0) write_block();
 }
 
+void TrajectoryWriter::require_room_for_block() {
+  const double needed = static_cast<double>(block_rows_ * row_width_) * 8.0 + kRoomMarginBytes;
+  std::string shortage;
+  std::error_code error;
+  const std::filesystem::path folder = std::filesystem::absolute(path_, error).parent_path();
+  const std::filesystem::space_info space = std::filesystem::space(folder, error);
+  if (!error && static_cast<double>(space.available) < needed) {
+    shortage = "folder '" + folder.string() + "' has " + std::to_string(space.available / 1024) + " KiB free";
+  }
+  rlimit limit{};
+  hsize_t size = 0;
+  if (shortage.empty() && getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
+      H5Fget_filesize(file_.get(), &size) >= 0 && static_cast<double>(size) + needed > static_cast<double>(limit.rlim_cur)) {
+    shortage = "the file size limit (ulimit -f) is " + std::to_string(limit.rlim_cur / 1024) + " KiB and the file has " +
+               std::to_string(size / 1024) + " KiB";
+  }
+  if (shortage.empty()) return;
+  const std::size_t kept = rows_on_disk_;
+  buffered_rows_ = 0;  // cannot be written; dropped so that close() leaves a consistent file
+  throw std::runtime_error("HDF5 file '" + path_ + "': no room for rows " + std::to_string(kept) + ".." +
+                           std::to_string(kept + block_rows_ - 1) + " (" + std::to_string(static_cast<long>(needed / 1024)) +
+                           " KiB): " + shortage + "; the file keeps its first " + std::to_string(kept) + " rows");
+}
+
 void TrajectoryWriter::write_block() {
   if (buffered_rows_ == 0) return;
+  // A block that starts a new chunk grows the file: check first, so that a full
+  // disk stops the writer while the file on disk is still consistent.
+  if (rows_on_disk_ % block_rows_ == 0) require_room_for_block();
   silence_hdf5_error_printing();
   const std::size_t new_rows = rows_on_disk_ + buffered_rows_;
   for (std::size_t s = 0; s < signals_.size(); ++s) {

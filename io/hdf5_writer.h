@@ -35,6 +35,14 @@
 // lost in a crash; events are written to the file at once but, like rows, are
 // only made durable by flush().
 //
+// Full disk: before a block that starts new chunks (the only writes that grow
+// the file by more than a little metadata) the writer checks the folder's free
+// space and the process's file size limit (RLIMIT_FSIZE). If there is no room
+// it throws, drops the buffered rows and writes nothing, so the file stays as
+// of its last flush and can still be closed with its attributes. (When HDF5
+// itself runs out of space mid-flush, the file can be left truncated and
+// unreadable: the check is there to stop before that.)
+//
 // File locking: HDF5's default, untouched (a writer holds an exclusive lock on
 // its file until close; HDF5_USE_FILE_LOCKING=FALSE or BEST_EFFORT in the
 // environment changes that for every HDF5 program). Setting it per file would
@@ -81,6 +89,8 @@ class TrajectoryWriter {
   static constexpr const char* kFormatValue = "rlvsim trajectory v1";
   /// [rows] chunk length of the events datasets (events are few).
   static constexpr std::size_t kEventChunkRows = 64;
+  /// [bytes] room kept free beyond the next block: chunk index, events, attributes.
+  static constexpr double kRoomMarginBytes = 1024.0 * 1024.0;
 
   /// Creates (truncates) the file at path with every dataset empty, and flushes
   /// it. Throws std::runtime_error with the path and the reason (missing folder,
@@ -135,6 +145,10 @@ class TrajectoryWriter {
 
  private:
   void write_block();
+  /// Throws std::runtime_error, dropping the buffered rows, unless the folder's
+  /// free space and the process's file size limit leave room for one more
+  /// block (every signal's next chunk) plus kRoomMarginBytes.
+  void require_room_for_block();
   void create_event_state_dataset();
   void write_string_attribute(hid_t object, const std::string& object_name, const std::string& key,
                               const std::string& value);

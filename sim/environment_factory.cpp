@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "io/config_reader.h"
 #include "io/csv_table.h"
 #include "model/table_atmosphere.h"
 #include "model/us1976_atmosphere.h"
@@ -45,12 +46,20 @@ std::unique_ptr<Atmosphere> make_base_atmosphere(const SimConfig& config) {
 }  // namespace
 
 std::unique_ptr<Atmosphere> make_atmosphere(const SimConfig& config) {
-  std::unique_ptr<Atmosphere> base = make_base_atmosphere(config);
+  std::unique_ptr<Atmosphere> base;
+  try {
+    base = make_base_atmosphere(config);
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const std::exception& e) {  // the table file: name its JSON path too
+    throw ConfigError("/atmosphere/file", e.what());
+  }
   if (!config.atmosphere.vacuum_above_m) return base;
   return std::make_unique<VacuumAboveAtmosphere>(std::move(base), *config.atmosphere.vacuum_above_m);
 }
 
-WindModel make_wind(const SimConfig& config) {
+namespace {
+WindModel make_wind_model(const SimConfig& config) {
   const WindConfig& w = config.wind;
   if (w.model == "constant") return WindModel::constant(w.constant_ned_m_s);
   if (w.model == "profile") {
@@ -71,6 +80,17 @@ WindModel make_wind(const SimConfig& config) {
     return WindModel::profile(std::move(north), std::move(east));
   }
   return WindModel();
+}
+}  // namespace
+
+WindModel make_wind(const SimConfig& config) {
+  try {
+    return make_wind_model(config);
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const std::exception& e) {  // the profile file: name its JSON path too
+    throw ConfigError("/wind/file", e.what());
+  }
 }
 
 }  // namespace rlvsim

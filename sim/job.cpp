@@ -1,6 +1,7 @@
 #include "sim/job.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
@@ -27,8 +28,9 @@ namespace {
 /// Progress line on a terminal: simulated time and phase, at most 10 times a second.
 class ProgressSink : public OutputSink {
  public:
-  ProgressSink(OutputSink& inner, const OdeSystem& system, double t_final, bool enabled)
-      : inner_(inner), system_(system), t_final_(t_final), enabled_(enabled) {}
+  ProgressSink(OutputSink& inner, const OdeSystem& system, double t_final, bool enabled,
+               const std::atomic<int>* interrupt_signal)
+      : inner_(inner), system_(system), t_final_(t_final), enabled_(enabled), interrupt_signal_(interrupt_signal) {}
   void on_output(double t, std::span<const double> y) override {
     inner_.on_output(t, y);
     if (!enabled_) return;
@@ -42,6 +44,9 @@ class ProgressSink : public OutputSink {
   void on_event(const std::string& name, double t, std::span<const double> y) override {
     inner_.on_event(name, t, y);
   }
+  bool stop_requested() const override {
+    return interrupt_signal_ != nullptr && interrupt_signal_->load(std::memory_order_relaxed) != 0;
+  }
   ~ProgressSink() override {
     if (printed_) std::fprintf(stderr, "\r%60s\r", "");
   }
@@ -51,6 +56,7 @@ class ProgressSink : public OutputSink {
   const OdeSystem& system_;
   double t_final_;
   bool enabled_;
+  const std::atomic<int>* interrupt_signal_;
   bool printed_ = false;
   std::chrono::steady_clock::time_point last_{};
 };
@@ -65,12 +71,50 @@ void write_stats(TrajectoryWriter& w, const SolverStats& s) {
   w.set_root_attribute("solver_restarts", s.restarts);
 }
 
+/// Throws std::runtime_error if the output folder has less free space than the
+/// largest file the run can write: every grid row, plus a margin for events
+/// and metadata. Checked before the run, so a full disk does not cost a run.
+void check_free_space(const std::string& output_path, const SimConfig& config,
+                      const std::vector<SignalSpec>& signals) {
+  std::filesystem::path folder = std::filesystem::absolute(output_path).parent_path();
+  std::error_code error;
+  const std::filesystem::space_info space = std::filesystem::space(folder, error);
+  if (error) return;  // the writer reports a folder it cannot use
+  double row_bytes = 0.0;
+  for (const SignalSpec& s : signals) row_bytes += 8.0 * static_cast<double>(s.columns);
+  const double rows = std::ceil(config.stop.time_s / config.solver.output_interval) + 1.0;
+  constexpr double kMarginBytes = 4.0 * 1024 * 1024;  // events, chunk index, attributes
+  const double needed = rows * row_bytes + kMarginBytes;
+  if (static_cast<double>(space.available) < needed) {
+    throw std::runtime_error(fmt::format(
+        "cannot write '{}': the run can write up to {:.1f} MB ({:.0f} rows up to /stop/time_s) and "
+        "folder '{}' has {:.1f} MB free",
+        output_path, needed / 1e6, rows, folder.string(), static_cast<double>(space.available) / 1e6));
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<RecordableSystem> make_system(const SimConfig& config) {
-  if (config.mission && config.dynamics == Dynamics::kPointMass) return std::make_unique<PointMassMissionSystem>(config);
-  if (config.mission) return std::make_unique<MissionSystem>(config);
-  return std::make_unique<SixDofSystem>(config);
+  try {
+    if (config.mission && config.dynamics == Dynamics::kPointMass) return std::make_unique<PointMassMissionSystem>(config);
+    if (config.mission) return std::make_unique<MissionSystem>(config);
+    return std::make_unique<SixDofSystem>(config);
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // A model's own check at construction: as a ConfigError with a JSON path,
+    // the one a "config error: <path>: ..." text names, else the system's section.
+    const std::string what = e.what();
+    const std::string prefix = "config error: ";
+    if (what.rfind(prefix, 0) == 0) {
+      const std::size_t colon = what.find(": ", prefix.size());
+      if (colon != std::string::npos) {
+        throw ConfigError(what.substr(prefix.size(), colon - prefix.size()), what.substr(colon + 2));
+      }
+    }
+    throw ConfigError(config.mission ? "/mission" : "/vehicle", what);
+  }
 }
 
 void override_ascent_steering(SimConfig& config, const std::string& file) {
@@ -127,7 +171,8 @@ JobResult run_job(const nlohmann::json& config_in, const std::string& base_direc
     result.status = std::string("failed: ") + e.what();
     return result;
   } catch (const std::exception& e) {
-    log << "config error: " << e.what() << '\n';
+    const std::string what = e.what();
+    log << (what.rfind("config error: ", 0) == 0 ? "" : "config error: ") << what << '\n';
     result.exit_code = 2;
     result.status = std::string("failed: ") + e.what();
     return result;
@@ -135,6 +180,7 @@ JobResult run_job(const nlohmann::json& config_in, const std::string& base_direc
 
   std::unique_ptr<TrajectoryWriter> writer;
   try {
+    check_free_space(options.output_path, config, system->signal_specs());
     writer = std::make_unique<TrajectoryWriter>(options.output_path, system->signal_specs());
     writer->set_root_attribute("config", config.source.dump(2));
     writer->set_root_attribute("rlvsim_version", std::string(kGitDescribe));
@@ -149,33 +195,76 @@ JobResult run_job(const nlohmann::json& config_in, const std::string& base_direc
     log << "output error: " << e.what() << '\n';
     result.exit_code = 1;
     result.status = std::string("failed: ") + e.what();
+    if (writer) {
+      try {
+        writer->close();
+      } catch (const std::exception&) {
+        // already reported: the file cannot be written
+      }
+      std::error_code ignored;
+      if (std::filesystem::is_regular_file(options.output_path, ignored)) {
+        std::filesystem::remove(options.output_path, ignored);  // nothing in it but the layout
+      }
+    }
     return result;
   }
 
-  TrajectoryRecorder recorder(*system, *writer);
-  ProgressSink sink(recorder, *system, config.stop.time_s, options.show_progress);
+  std::unique_ptr<TrajectoryRecorder> recorder;
+  try {
+    recorder = std::make_unique<TrajectoryRecorder>(*system, *writer);
+  } catch (const std::exception& e) {
+    log << "output error: " << e.what() << '\n';
+    result.exit_code = 1;
+    result.status = std::string("failed: ") + e.what();
+    return result;
+  }
+  ProgressSink sink(*recorder, *system, config.stop.time_s, options.show_progress, options.interrupt_signal);
   std::vector<double> y = system->initial_state();
+  bool output_failed = false;
   try {
     auto integrator = make_integrator(config.solver);
     result.run = integrator->integrate(*system, 0.0, y, config.stop.time_s, sink);
+  } catch (const OutputError& e) {
+    output_failed = true;
+    result.run.success = false;
+    result.run.message = fmt::format("output error at t = {} s: {}", recorder->last_time(), e.what());
   } catch (const std::exception& e) {
     result.run.success = false;
-    result.run.message = std::string("t = ") + std::to_string(recorder.last_time()) + " s: " + e.what();
+    result.run.message = std::string("t = ") + std::to_string(recorder->last_time()) + " s: " + e.what();
   }
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  result.status = result.run.success ? "complete" : "failed: " + result.run.message;
-  result.exit_code = result.run.success ? 0 : 1;
+  const int signal = options.interrupt_signal != nullptr ? options.interrupt_signal->load() : 0;
+  if (result.run.interrupted) {
+    result.status = "interrupted";
+    result.exit_code = 128 + (signal != 0 ? signal : 2);
+  } else {
+    result.status = result.run.success ? "complete" : "failed: " + result.run.message;
+    result.exit_code = result.run.success ? 0 : 1;
+  }
   try {
     write_stats(*writer, result.run.stats);
     writer->set_root_attribute("wall_time_s", result.wall_time_s);
     writer->set_root_attribute("status", result.status);
+    if (result.run.interrupted) writer->set_root_attribute("interrupted_at_s", result.run.t_end);
     writer->close();
   } catch (const std::exception& e) {
-    log << "output error: " << e.what() << '\n';
+    if (!output_failed) log << "output error: " << e.what() << '\n';
     result.exit_code = 1;
   }
 
+  if (output_failed) {
+    log << "run stopped: " << result.run.message << '\n'
+        << "the file " << options.output_path << " keeps the rows of its last flush (up to "
+        << writer->rows_written() << " rows)\n";
+    return result;
+  }
+  if (result.run.interrupted) {
+    log << "run interrupted: " << result.run.message << '\n'
+        << "output complete up to t = " << fmt::format("{:.3f}", result.run.t_end) << " s ("
+        << writer->rows_written() << " rows) in " << options.output_path << ", marked interrupted\n";
+    return result;
+  }
   if (!result.run.success) {
     log << "run failed: " << result.run.message << '\n'
         << "partial output (" << writer->rows_written() << " rows) in " << options.output_path
@@ -185,7 +274,7 @@ JobResult run_job(const nlohmann::json& config_in, const std::string& base_direc
   result.summary = fmt::format("{}: {} to t = {:.3f} s with {} ({} steps, {} RHS evaluations, {} events) in {:.3f} s wall\noutput: {}\n",
                      config.name, result.run.stopped_by_event ? "stopped by event" : "complete",
                      result.run.t_end, to_string(config.solver.kind), result.run.stats.steps,
-                     result.run.stats.rhs_evaluations, recorder.events_recorded(), result.wall_time_s,
+                     result.run.stats.rhs_evaluations, recorder->events_recorded(), result.wall_time_s,
                      options.output_path);
   return result;
 }

@@ -6,8 +6,22 @@
 // exit code 2, nothing written) -> build the models (data files read) ->
 // create the output file (fails before the run spends its time) -> integrate
 // -> write root attributes: config (JSON text exactly as run), rlvsim_version,
-// solver statistics, status "complete" or "failed: <reason>".
+// solver statistics, status "complete", "failed: <reason>" or "interrupted".
+//
+// Interruption: when options.interrupt_signal points at a non-zero signal
+// number (set by a SIGINT/SIGTERM handler; see app/main.cpp), the integrator
+// stops between two steps, the file gets a final row at that time and status
+// "interrupted", and the exit code is 128 + the signal (130 for Ctrl-C). The
+// right-hand side never sees the flag.
+//
+// Output failures: the file is created and flushed before the run, and the
+// folder's free space is checked against the largest size the run can write,
+// so a read-only folder, a missing folder or a full disk is reported before
+// any step. A write that fails during the run (the disk filled up) stops the
+// run at once with "output error: ...", exit code 1; the file keeps every row
+// of its last flush.
 
+#include <atomic>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -37,11 +51,13 @@ struct JobOptions {
   std::string output_path = "rlvsim_out.h5";
   JobOverrides overrides;
   bool show_progress = false;  ///< progress line on stderr (set when stdout is a terminal)
+  /// Signal number that asks the run to stop (0 = go on); polled between steps.
+  const std::atomic<int>* interrupt_signal = nullptr;
 };
 
 struct JobResult {
-  int exit_code = 0;  ///< 0 complete, 1 run failed, 2 config error
-  std::string status;  ///< "complete" or "failed: ..."
+  int exit_code = 0;  ///< 0 complete, 1 run or output failed, 2 config error, 128 + signal interrupted
+  std::string status;  ///< "complete", "failed: ..." or "interrupted"
   RunResult run;
   double wall_time_s = 0.0;
   std::string summary;  ///< on success: what ran, how far, at what cost, and where the output is

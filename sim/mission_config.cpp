@@ -17,6 +17,7 @@ MissionConfig parse_mission(const ConfigNode& n, const std::string& base) {
   m.separation_dynamic_pressure_Pa = n.positive("separation_dynamic_pressure_Pa", 2000.0);
   m.motor = section<SolidMotorParameters>(n, "motor", base, parse_solid_motor);
   m.stack_mass = section<MassPropertiesParameters>(n, "stack_mass", base, parse_mass_properties);
+  check_stack_mass_covers_burn(m.motor, m.stack_mass, n.path() + "/stack_mass");
   m.winged_body_mass = section<MassPropertiesParameters>(n, "winged_body_mass", base, parse_mass_properties);
   m.stack_aero = section<AscentAeroConfig>(n, "stack_aero", base, parse_ascent_aero);
   m.winged_body_aero = section<WingedBodyAeroParameters>(n, "winged_body_aero", base, parse_winged_body_aero);

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "io/csv_table.h"
 
 namespace rlvsim {
@@ -120,6 +122,27 @@ MassPropertiesParameters parse_mass_properties(const ConfigNode& node,
     throw ConfigError(node.path() + "/file", e.what());
   }
   return p;
+}
+
+void check_stack_mass_covers_burn(const SolidMotorParameters& motor, const MassPropertiesParameters& stack_mass,
+                                  const std::string& stack_mass_path) {
+  if (stack_mass.key != MassPropertiesKey::kTime || motor.table.burn_time_s.empty() ||
+      stack_mass.table.time_s.size() < 2) {
+    return;  // keyed on mass (it follows the mass state), or constant
+  }
+  const double t_burn = motor.table.burn_time_s.back();
+  const double t_end = stack_mass.table.time_s.back();
+  constexpr double kSlack_s = 1e-9;  // [s] same breakpoint written twice
+  if (t_end + kSlack_s < t_burn) {
+    const auto at_last_row = [](const std::string& source, const std::vector<std::size_t>& lines) {
+      return lines.empty() ? source : fmt::format("{}:{}", source, lines.back());
+    };
+    throw ConfigError(stack_mass_path + "/file",
+                      fmt::format("{}: the stack mass table ends at time_s = {} s, but the motor burns until {} s "
+                                  "({}): the burn time runs past the mass table",
+                                  at_last_row(stack_mass.table.source, stack_mass.table.line_numbers), t_end, t_burn,
+                                  at_last_row(motor.table.source, motor.table.line_numbers)));
+  }
 }
 
 }  // namespace rlvsim

@@ -47,4 +47,11 @@ SolidMotorParameters parse_solid_motor(const ConfigNode& node, const std::string
 MassPropertiesParameters parse_mass_properties(const ConfigNode& node,
                                                const std::string& base_directory);
 
+/// Cross-check of the boosted stack: a stack mass table keyed on time must
+/// reach the motor's burn-out (the last row of the thrust table), or the mass,
+/// CM and inertia would freeze while propellant still burns. Throws
+/// ConfigError at stack_mass_path + "/file" naming both files and times.
+void check_stack_mass_covers_burn(const SolidMotorParameters& motor, const MassPropertiesParameters& stack_mass,
+                                  const std::string& stack_mass_path);
+
 }  // namespace rlvsim

@@ -17,11 +17,15 @@ TrajectoryRecorder::TrajectoryRecorder(const RecordableSystem& system, Trajector
 
 void TrajectoryRecorder::on_output(double t, std::span<const double> y) {
   system_.signal_row(t, y, row_);
-  writer_.append_row(row_);
-  last_t_ = t;
-  if (t - last_flush_t_ >= flush_interval_s_) {
-    writer_.flush();
-    last_flush_t_ = t;
+  try {
+    writer_.append_row(row_);
+    last_t_ = t;
+    if (t - last_flush_t_ >= flush_interval_s_) {
+      writer_.flush();
+      last_flush_t_ = t;
+    }
+  } catch (const std::runtime_error& e) {
+    throw OutputError(e.what());
   }
 }
 
@@ -29,10 +33,14 @@ void TrajectoryRecorder::on_event(const std::string& name, double t, std::span<c
   // A trajectory row at every event (the state before the handler ran), so
   // that the event's altitude, Mach, ... are exact in /trajectory too.
   if (writer_.rows_written() == 0 || t > last_t_) on_output(t, y);
-  writer_.append_event(name, t, y);
-  ++events_;
-  writer_.flush();
-  last_flush_t_ = t;
+  try {
+    writer_.append_event(name, t, y);
+    ++events_;
+    writer_.flush();
+    last_flush_t_ = t;
+  } catch (const std::runtime_error& e) {
+    throw OutputError(e.what());
+  }
 }
 
 }  // namespace rlvsim

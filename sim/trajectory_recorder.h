@@ -9,9 +9,13 @@
 // before the event's handler ran), in time order.
 // The recorder flushes the file at every event and at least every
 // flush_interval_s of simulated time, so a killed run keeps what it computed.
+// A failed write (disk full, file system gone) throws OutputError at once,
+// which ends the run (the integrators let a sink's exception through).
 
 #include <functional>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "io/hdf5_writer.h"
@@ -19,6 +23,12 @@
 #include "solvers/ode_system.h"
 
 namespace rlvsim {
+
+/// The output file could not be written: the run stops, the file keeps its last flush.
+class OutputError : public std::runtime_error {
+ public:
+  explicit OutputError(const std::string& what) : std::runtime_error(what) {}
+};
 
 class TrajectoryRecorder : public OutputSink {
  public:

@@ -13,9 +13,12 @@
 
 #include "tests/test_temp_dir.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -150,4 +153,69 @@ TEST_CASE("an output file in a folder that does not exist is reported before the
   CHECK(r.exit_code == 1);
   CHECK(log.str().find("/nonexistent-folder-rlvsim/out.h5") != std::string::npos);
   CHECK(r.run.stats.steps == 0);  // nothing was integrated
+}
+
+// ---- Physically impossible configs (issue 7: rejected with a reason) ----------
+
+TEST_CASE("an inertia tensor that is not positive definite is rejected with its principal moments") {
+  auto c = base_config();
+  c["vehicle"]["inertia_kg_m2"] = {{"Ixx", 1.0}, {"Iyy", 1.0}, {"Izz", 1.0}, {"Ixy", 2.0}};
+  const Outcome o = run(c, "rlvsim_bad_config");
+  INFO(o.log);
+  CHECK(o.exit_code == 2);
+  CHECK_FALSE(o.file_written);
+  CHECK(o.log.rfind("config error: /vehicle/inertia_kg_m2: expected a positive definite inertia tensor", 0) == 0);
+}
+
+TEST_CASE("tolerances and steps out of range are rejected naming the key") {
+  const std::vector<std::pair<nlohmann::json, std::string>> cases = {
+      {{{"rtol", 1e-20}}, "/solver/rtol: expected a number in [1e-14, 0.01]"},
+      {{{"rtol", -1e-8}}, "/solver/rtol: "},
+      {{{"max_step_s", -1.0}}, "/solver/max_step_s: expected a non-negative number"},
+      {{{"fixed_step_s", 0.0}}, "/solver/fixed_step_s: "},
+      {{{"max_steps", 0}}, "/solver/max_steps: "},
+      {{{"absolute_tolerance", {{"position_eci", 0.0}}}}, "/solver/absolute_tolerance/position_eci: "},
+      {{{"absolute_tolerance", {{"velocity_eci", 1e9}}}}, "/solver/absolute_tolerance/velocity_eci: "},
+  };
+  for (const auto& [solver, expected] : cases) {
+    auto c = base_config();
+    for (const auto& [key, value] : solver.items()) c["solver"][key] = value;
+    const Outcome o = run(c, "rlvsim_bad_config");
+    INFO(solver.dump() << " -> " << o.log);
+    CHECK(o.exit_code == 2);
+    CHECK_FALSE(o.file_written);
+    CHECK(o.log.rfind("config error: " + expected, 0) == 0);
+  }
+  auto c = base_config();
+  c["output"]["interval_s"] = 0.0;
+  const Outcome o = run(c, "rlvsim_bad_config");
+  CHECK(o.exit_code == 2);
+  CHECK(o.log.rfind("config error: /output/interval_s: ", 0) == 0);
+}
+
+TEST_CASE("a motor that burns past the end of the stack's mass table is rejected naming both files") {
+  const std::string dir = std::string(RLVSIM_SOURCE_DIR) + "/config/wbrv";
+  // The shipped stack table, cut after its row at 50 s: the motor burns to 91 s.
+  std::ifstream in(dir + "/mass/stack_mass_properties.csv");
+  std::string text, line;
+  while (std::getline(in, line)) {
+    text += line + "\n";
+    if (line.rfind("50.00,", 0) == 0) break;
+  }
+  const std::filesystem::path short_table = rlvsim::test::temp_dir() / "stack_mass_to_50s.csv";
+  std::ofstream(short_table) << text;
+  std::ifstream mission_file(dir + "/mission_calm.json");
+  auto c = nlohmann::json::parse(mission_file);
+  c["mission"]["stack_mass"]["file"] = short_table.string();
+  const std::filesystem::path out = rlvsim::test::temp_dir() / "rlvsim_burn_past_table.h5";
+  rlvsim::JobOptions options;
+  options.output_path = out.string();
+  std::ostringstream log;
+  const rlvsim::JobResult r = rlvsim::run_job(c, dir, options, log);
+  INFO(log.str());
+  CHECK(r.exit_code == 2);
+  CHECK_FALSE(std::filesystem::exists(out));
+  CHECK(log.str().rfind("config error: /mission/stack_mass/file: " + short_table.string() + ":", 0) == 0);
+  CHECK(log.str().find("ends at time_s = 50 s, but the motor burns until 91 s") != std::string::npos);
+  CHECK(log.str().find("hs9_motor.csv:") != std::string::npos);
 }
