@@ -7,6 +7,7 @@
 //   rlvsim report RUN.h5 [--markdown FILE] [--json FILE]
 //   rlvsim plot RUN.h5 [-d DIR]
 //   rlvsim optimize [CONFIG] [-o STEERING.json] [--reference REF.h5] [--max-evaluations N]
+//   rlvsim montecarlo [CONFIG] [-n N] [-j THREADS] [-o CAMPAIGN.h5] [--dispersion FILE] [--dynamics D]
 //   rlvsim compare RUN.h5 REFERENCE.h5 [--markdown FILE] [--json FILE] [--plot DIR]
 //   rlvsim --help | --version
 //
@@ -28,6 +29,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/montecarlo_command.h"
 #include "app/optimize_command.h"
 #include "io/config_reader.h"
 #include "io/csv_export.h"
@@ -185,6 +187,10 @@ int main(int argc, char** argv) {
   rlvsim::app::OptimizeOptions optimize_options;
   auto* opt = rlvsim::app::add_optimize_command(app, optimize_options);
 
+  // montecarlo
+  rlvsim::app::MonteCarloOptions montecarlo_options;
+  auto* mc = rlvsim::app::add_montecarlo_command(app, montecarlo_options);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -243,6 +249,7 @@ int main(int argc, char** argv) {
   }
   if (*plot) return command_plot(rlvsim::kPlotScript, {plot_input, plot_dir});
   if (*opt) return rlvsim::app::run_optimize_command(optimize_options);
+  if (*mc) return rlvsim::app::run_montecarlo_command(montecarlo_options);
   if (*cmp) return command_compare(cmp_run, cmp_ref, cmp_md, cmp_json, cmp_plot);
   return 2;
 }

@@ -1,0 +1,35 @@
+#pragma once
+// rlvsim montecarlo [CONFIG] [-n N] [-j THREADS] [-o CAMPAIGN.h5] [--dispersion FILE] [--dynamics D]
+// A Monte Carlo dispersion campaign (sim/campaign.h): N runs of the mission
+// config with the inputs of the dispersion spec, on a pool of threads, into
+// one HDF5 table of one row per run. The spec is the "dispersion" section of
+// FILE, else of CONFIG; with neither CONFIG nor FILE, the embedded default
+// mission with config/wbrv/dispersion.json. A progress line on stderr shows
+// runs done, failures and the time left.
+//
+// Exit codes: 0 campaign written (failed runs are rows with their error),
+// 1 every run failed or the file could not be written, 2 bad config, spec or
+// arguments, 130 (143) interrupted by SIGINT (SIGTERM): the file then holds
+// the finished rows and "not run" for the others.
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace rlvsim::app {
+
+struct MonteCarloOptions {
+  std::string config;                  ///< empty: the embedded default mission
+  std::string dispersion;              ///< campaign file with a "dispersion" section
+  std::string output = "campaign.h5";  ///< campaign HDF5
+  long runs = 0;                       ///< 0: the spec's /dispersion/runs
+  int threads = 0;                     ///< 0: every core
+  std::string dynamics;                ///< override /dynamics (six_dof, point_mass)
+};
+
+/// Declares the subcommand's arguments.
+CLI::App* add_montecarlo_command(CLI::App& app, MonteCarloOptions& options);
+/// Runs it; exit code as in the file comment.
+int run_montecarlo_command(const MonteCarloOptions& options);
+
+}  // namespace rlvsim::app
