@@ -171,3 +171,19 @@ TEST_CASE("a dispersion path that the mission config does not have fails before 
 }
 
 }  // namespace rlvsim
+
+namespace rlvsim {
+
+TEST_CASE("the shipped config/wbrv/dispersion.json disperses values the mission has, and its run 0 flies") {
+  // Its gyro bias lies in navigation.json, a sub-section file: the run checks the inlining end to end.
+  const nlohmann::json file = read_json_file(kDataDir + "/dispersion.json");
+  nlohmann::json config = read_json_file(kDataDir + "/mission.json");
+  config["dynamics"] = "point_mass";
+  const Campaign c = make_campaign(config, kDataDir, parse_dispersion(ConfigNode(file.at("dispersion"), "/dispersion")));
+  const CampaignRow row = run_campaign_case(c, 0);
+  INFO(row.error);
+  CHECK(row.status == "complete");
+  CHECK(std::isfinite(row.outputs[output_index("touchdown_latitude")]));
+}
+
+}  // namespace rlvsim
