@@ -167,7 +167,9 @@ void TrajectoryWriter::append_row(std::span<const double> row) {
   std::copy(row.begin(), row.end(), buffer_.begin() + static_cast<std::ptrdiff_t>(buffered_rows_ * row_width_));
   ++buffered_rows_;
   // Blocks end on chunk boundaries, also after a flush() wrote a partial block.
-  if (rows_written() % block_rows_ == 0) write_block();
+  // A full block is flushed at once, so that the file on disk never holds a
+  // block whose metadata was not written.
+  if (rows_written() % block_rows_ == 0) flush();
 }
 
 void TrajectoryWriter::require_room_for_block() {

@@ -23,6 +23,7 @@
 // Buffering: rows are kept in memory and written in blocks that end on chunk
 // boundaries (row counts that are multiples of block_rows), so every full chunk
 // is written once, whole. flush() and close() also write the partial block.
+// Every full block is flushed (H5Fflush) as soon as it is written.
 //
 // Crash robustness: flush() writes the buffered rows and calls H5Fflush, after
 // which the file on disk is complete and consistent up to that point; a process
