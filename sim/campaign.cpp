@@ -180,6 +180,8 @@ CampaignRow run_campaign_case(const Campaign& c, std::size_t index, const std::a
     row.outputs[kSolverSteps] = static_cast<double>(r.stats.steps);
     row.outputs[kRhsEvaluations] = static_cast<double>(r.stats.rhs_evaluations);
     if (r.interrupted) {
+      // Extrema of part of a flight would read as a result: a stopped run has none.
+      row.outputs.assign(kOutputCount, kNaN);
       row.status = "not run";
       row.error = "interrupted at t = " + fmt::format("{:.3f}", r.t_end) + " s";
     } else if (r.success) {

@@ -187,3 +187,23 @@ TEST_CASE("the shipped config/wbrv/dispersion.json disperses values the mission 
 }
 
 }  // namespace rlvsim
+
+namespace rlvsim {
+
+TEST_CASE("an interrupted campaign starts no more runs and keeps every row, marked not run") {
+  const Campaign c = point_mass_campaign(kDispersion);
+  const std::atomic<int> signal{2};
+  CampaignOptions o;
+  o.threads = 2;
+  o.interrupt_signal = &signal;
+  const CampaignResult r = run_campaign(c, o);
+  CHECK(r.interrupted);
+  REQUIRE(r.rows.size() == 4);
+  for (const CampaignRow& row : r.rows) {
+    CHECK(row.status == "not run");
+    CHECK(row.seed == run_seed(2026, row.index));
+    CHECK(std::isnan(row.outputs[output_index("apogee_altitude")]));
+  }
+}
+
+}  // namespace rlvsim
