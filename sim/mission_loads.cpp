@@ -72,6 +72,19 @@ AeroLoads MissionLoads::winged_body(const AirData& air, const Eigen::Vector3d& o
   return winged_body_.evaluate(air, omega_air_body, aero_deflections(d), cm).loads;
 }
 
+AeroLoads MissionLoads::winged_body_symmetric(const AirData& air, const SurfaceCommands& d,
+                                              const Eigen::Vector3d& cm) const {
+  const WingedBodyAeroParameters& wb = winged_body_.parameters();
+  const WingedBodyLongitudinal c = winged_body_.longitudinal(air.mach, air.alpha_rad, aero_deflections(d));
+  const double qS = air.dynamic_pressure_Pa * wb.reference_area_m2;
+  AeroLoads out;
+  // Eq. 23 with CS = 0, then the moment about the MRC transferred to the CM.
+  out.F_body_N = qS * (C_stability_from_body(air.alpha_rad).transpose() * Eigen::Vector3d(-c.CD, 0.0, -c.CL));
+  out.M_cm_body_Nm = Eigen::Vector3d(0.0, qS * wb.reference_chord_m * c.Cm, 0.0) +
+                     (wb.mrc_body_m - cm).cross(out.F_body_N);
+  return out;
+}
+
 ControlEffectiveness MissionLoads::effectiveness(bool stacked, const AirData& air, const Eigen::Vector3d& cm,
                                                  double thrust_N, double nozzle_arm_x_m) const {
   const WingedBodyAeroParameters& wb = winged_body_.parameters();

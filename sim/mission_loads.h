@@ -70,6 +70,12 @@ class MissionLoads {
   AeroLoads winged_body(const AirData& air, const Eigen::Vector3d& omega_air_body, const SurfaceCommands& d,
                         const Eigen::Vector3d& cm_body_m) const;
 
+  /// Winged body at beta = 0, zero rates and symmetric deflections (left =
+  /// right, no rudder yaw, no flare): the longitudinal build-up alone (the
+  /// lateral coefficients vanish there), about the CM. The point-mass trim's
+  /// inner passes (sim/point_mass_mission.h).
+  AeroLoads winged_body_symmetric(const AirData& air, const SurfaceCommands& d, const Eigen::Vector3d& cm_body_m) const;
+
   /// Control effectiveness at this flight condition. Stack: thrust_N [N] of a
   /// burning motor (0 after burnout) and nozzle_arm_x_m [m], x of the nozzle
   /// from the CM in body axes (< 0: behind).

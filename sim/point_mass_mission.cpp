@@ -19,6 +19,9 @@ constexpr double kStandardGravity = 9.80665;  // [m/s^2] g0 (3rd CGPM), for load
 /// the residual pitch moment is then below 1e-4 q S c wherever no plant
 /// saturates (tests/sim/point_mass_mission_test.cpp).
 constexpr int kTrimPasses = 3;
+/// From the trim map's demand (sim/trim_map.h) the first allocation is close:
+/// one fixed-point correction, then the secant step (tests bound the residual).
+constexpr int kMapTrimPasses = 3;
 
 /// The trim deflections written as trim_<surface> (radians, allocation convention).
 void add_trim_signals(std::vector<SignalDef<MissionSignals>>& d) {
@@ -113,7 +116,7 @@ DescentGuidanceInputs PointMassMissionSystem::descent_inputs(const MissionSignal
   AirData a = f.air;
   a.alpha_rad = descent_guidance_.scheduled_alpha_rad(f.air.mach);
   a.beta_rad = 0.0;
-  const auto c = winged_body_aero_.coefficients(a, Eigen::Vector3d::Zero(), SurfaceDeflections{});
+  const WingedBodyLongitudinal c = winged_body_aero_.longitudinal(a.mach, a.alpha_rad, SurfaceDeflections{});
   in.lift_to_drag = c.CD > 0.0 ? c.CL / c.CD : 0.0;
   const double qS = f.air.dynamic_pressure_Pa * winged_body_aero_.parameters().reference_area_m2;
   in.load_factor = qS * std::hypot(c.CL, c.CD) / (f.mass_kg * kStandardGravity);
@@ -165,9 +168,12 @@ void PointMassMissionSystem::trim(double t, MissionSignals& s, bool trimmed) con
     // The winged body on its aerodynamic surfaces: from the trim map's demand
     // and effectiveness (sim/trim_map.h), the trim iteration through the
     // control sharing (three allocations, no evaluation at zero deflection).
+    // The inner passes use the symmetric (longitudinal) build-up, valid under
+    // the map's own assumptions; the loads that act are the full ones.
     const ControlAllocationInputs map_ci = trim_map_->inputs(mode_.control.speed_brake, f.air);
-    const TrimSolution sol = solve_trim(loads_at, allocation_, map_ci, mode_.control, kTrimPasses,
-                                        map_ci.moment_demand_body_N_m);
+    const TrimSolution sol = solve_trim(
+        [&](const SurfaceCommands& d) { return loads_.winged_body_symmetric(f.air, d, cm); }, allocation_, map_ci,
+        mode_.control, kMapTrimPasses, map_ci.moment_demand_body_N_m, loads_at);
     s.allocation = sol.allocation;
     L = sol.loads;
   } else if (!stacked && !aero_effectors) {

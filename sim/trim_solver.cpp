@@ -4,7 +4,8 @@ namespace rlvsim {
 
 TrimSolution solve_trim(const std::function<AeroLoads(const SurfaceCommands&)>& loads_at,
                         const ControlAllocation& allocation, ControlAllocationInputs ci, const ControlModes& modes,
-                        int allocations, const std::optional<Eigen::Vector3d>& initial_demand) {
+                        int allocations, const std::optional<Eigen::Vector3d>& initial_demand,
+                        const std::function<AeroLoads(const SurfaceCommands&)>& final_loads_at) {
   TrimSolution out;
   Eigen::Vector3d D_prev = Eigen::Vector3d::Zero(), R_prev = Eigen::Vector3d::Zero(), D;
   bool have_previous = false;
@@ -20,8 +21,9 @@ TrimSolution solve_trim(const std::function<AeroLoads(const SurfaceCommands&)>& 
     ci.moment_demand_body_N_m = D;
     out.demand_body_N_m = D;
     out.allocation = allocation.allocate(ci, modes);
-    out.loads = loads_at(out.allocation.deflections);
-    if (pass + 1 == allocations) break;
+    const bool last = pass + 1 == allocations;
+    out.loads = (last && final_loads_at) ? final_loads_at(out.allocation.deflections) : loads_at(out.allocation.deflections);
+    if (last) break;
     const Eigen::Vector3d R = out.loads.M_cm_body_Nm + out.allocation.rcs_torque_body_N_m;
     Eigen::Vector3d D_next;
     for (int a = 0; a < 3; ++a) {

@@ -28,8 +28,11 @@ struct TrimSolution {
 /// the flight condition and the effectiveness (its demand is ignored). With an
 /// initial demand (e.g. from sim/trim_map.h) the iteration starts there and
 /// the moment at zero deflection is not evaluated.
+/// final_loads_at, if given, evaluates the last allocation's loads (e.g. the
+/// full model after cheaper inner passes).
 TrimSolution solve_trim(const std::function<AeroLoads(const SurfaceCommands&)>& loads_at,
                         const ControlAllocation& allocation, ControlAllocationInputs ci, const ControlModes& modes,
-                        int allocations = 3, const std::optional<Eigen::Vector3d>& initial_demand = std::nullopt);
+                        int allocations = 3, const std::optional<Eigen::Vector3d>& initial_demand = std::nullopt,
+                        const std::function<AeroLoads(const SurfaceCommands&)>& final_loads_at = {});
 
 }  // namespace rlvsim

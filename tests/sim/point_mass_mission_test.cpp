@@ -147,6 +147,10 @@ TEST_CASE("point mass: the default mission flies to touch down with the 6-DOF ev
 TEST_CASE("point mass: in calm air the 6-DOF ascent follows the point-mass reference, at a fifth of its cost") {
   const Run six = run("mission_calm.json", "six_dof");
   const Run pm = run("mission_calm.json", "point_mass");
+  // The cost: the smaller of two CPU times of each (other processes on the
+  // machine only ever add to a measurement).
+  const double six_cpu_s = std::min(six.cpu_s, run("mission_calm.json", "six_dof").cpu_s);
+  const double pm_cpu_s = std::min(pm.cpu_s, run("mission_calm.json", "point_mass").cpu_s);
 
   // Burn-out within 0.5 s (issue acceptance).
   CHECK(std::abs(six.first_event.at("burnout") - pm.first_event.at("burnout")) < 0.5);
@@ -171,8 +175,8 @@ TEST_CASE("point mass: in calm air the 6-DOF ascent follows the point-mass refer
   MESSAGE("calm air: 6-DOF vs point mass up to separation: worst altitude difference " << 100 * worst << " % at t = "
           << worst_t << " s; burn-out " << six.first_event.at("burnout") << " / " << pm.first_event.at("burnout")
           << " s; separation " << six.first_event.at("separation") << " / " << pm.first_event.at("separation")
-          << " s; CPU " << six.cpu_s << " s / " << pm.cpu_s << " s (ratio " << pm.cpu_s / six.cpu_s << ")");
-  CHECK(pm.cpu_s <= 0.2 * six.cpu_s);
+          << " s; CPU " << six_cpu_s << " s / " << pm_cpu_s << " s (ratio " << pm_cpu_s / six_cpu_s << ")");
+  CHECK(pm_cpu_s <= 0.2 * six_cpu_s);
 }
 
 TEST_CASE("point mass: a config that asks for it without a mission is a config error naming /dynamics") {
