@@ -150,7 +150,10 @@ TEST_CASE("At Mach 5 and alpha 30 deg the basic coefficients are the Shuttle tab
 TEST_CASE("Every source breakpoint of the basic table is reproduced, and Mach below 0.25 takes the 0.25 data") {
   const WingedBodyAero& model = longitudinal_model();
   int checked = 0;
-  for (const auto& [key, v] : ssv().at("SSV_Aero_Longitudinal_Basic")) {
+  for (const auto& entry : ssv().at("SSV_Aero_Longitudinal_Basic")) {
+    // Not a structured binding: INFO captures it in a lambda, which clang 14 refuses.
+    const auto& key = entry.first;
+    const auto& v = entry.second;
     if (key[0] == 0.0) continue;  // Mach 0 blocks are placeholders (shuttle_ssv/README.md)
     const WingedBodyAeroCoefficients c = model.coefficients(air_at(key[0], key[1]), kNoRates, {});
     INFO("Mach " << key[0] << " alpha " << key[1]);
