@@ -177,7 +177,9 @@ TEST_CASE("tolerances and steps out of range are rejected naming the key") {
       {{{"absolute_tolerance", {{"position_eci", 0.0}}}}, "/solver/absolute_tolerance/position_eci: "},
       {{{"absolute_tolerance", {{"velocity_eci", 1e9}}}}, "/solver/absolute_tolerance/velocity_eci: "},
   };
-  for (const auto& [solver, expected] : cases) {
+  for (const auto& entry : cases) {
+    const nlohmann::json& solver = entry.first;  // not a structured binding: INFO captures it (clang 14)
+    const std::string& expected = entry.second;
     auto c = base_config();
     for (const auto& [key, value] : solver.items()) c["solver"][key] = value;
     const Outcome o = run(c, "rlvsim_bad_config");

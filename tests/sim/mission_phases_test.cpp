@@ -18,7 +18,10 @@ TEST_CASE("the nominal event sequence walks the phases from the pad to touch dow
       {E::kApogee, P::kCoast},          {E::kSeparation, P::kExoAtmospheric},     {E::kAeroHandover, P::kAeroDescent},
       {E::kMach3, P::kAeroDescent},     {E::kMach1p2, P::kAeroDescent},           {E::kTouchdown, P::kLanded},
   };
-  for (const auto& [event, expected] : sequence) {
+  for (const auto& step : sequence) {
+    // Not a structured binding: INFO captures it in a lambda, which clang 14 refuses.
+    const E event = step.first;
+    const P expected = step.second;
     INFO(to_string(event));
     CHECK(mission_event_enabled(event, p));
     p = mission_next_phase(event, p).value_or(p);
