@@ -8,8 +8,9 @@
 //   - in calm air the 6-DOF ascent follows it within 2 % in altitude up to
 //     separation, and burns out within 0.5 s of it (the issue's acceptance);
 //   - it costs at most a fifth of the 6-DOF run (the issue's acceptance,
-//     measured as process CPU time of both runs in this one process, which the
-//     other processes on the machine disturb far less than wall time).
+//     measured as process CPU time of both runs in this one process, the
+//     smallest of three runs each, which the other processes on the machine
+//     disturb far less than wall time; not asserted in sanitizer builds).
 
 #include <doctest/doctest.h>
 
@@ -26,6 +27,17 @@
 #include "io/hdf5_reader.h"
 #include "sim/job.h"
 #include "tests/test_temp_dir.h"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define RLVSIM_TEST_UNDER_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(undefined_behavior_sanitizer)
+#define RLVSIM_TEST_UNDER_SANITIZER 1
+#endif
+#endif
+#ifndef RLVSIM_TEST_UNDER_SANITIZER
+#define RLVSIM_TEST_UNDER_SANITIZER 0
+#endif
 
 namespace {
 
@@ -147,10 +159,13 @@ TEST_CASE("point mass: the default mission flies to touch down with the 6-DOF ev
 TEST_CASE("point mass: in calm air the 6-DOF ascent follows the point-mass reference, at a fifth of its cost") {
   const Run six = run("mission_calm.json", "six_dof");
   const Run pm = run("mission_calm.json", "point_mass");
-  // The cost: the smaller of two CPU times of each (other processes on the
-  // machine only ever add to a measurement).
-  const double six_cpu_s = std::min(six.cpu_s, run("mission_calm.json", "six_dof").cpu_s);
-  const double pm_cpu_s = std::min(pm.cpu_s, run("mission_calm.json", "point_mass").cpu_s);
+  // The cost: the smallest of three CPU times of each, interleaved (other
+  // processes on the machine only ever add to a measurement).
+  double six_cpu_s = six.cpu_s, pm_cpu_s = pm.cpu_s;
+  for (int k = 0; k < 2; ++k) {
+    six_cpu_s = std::min(six_cpu_s, run("mission_calm.json", "six_dof").cpu_s);
+    pm_cpu_s = std::min(pm_cpu_s, run("mission_calm.json", "point_mass").cpu_s);
+  }
 
   // Burn-out within 0.5 s (issue acceptance).
   CHECK(std::abs(six.first_event.at("burnout") - pm.first_event.at("burnout")) < 0.5);
@@ -176,7 +191,13 @@ TEST_CASE("point mass: in calm air the 6-DOF ascent follows the point-mass refer
           << worst_t << " s; burn-out " << six.first_event.at("burnout") << " / " << pm.first_event.at("burnout")
           << " s; separation " << six.first_event.at("separation") << " / " << pm.first_event.at("separation")
           << " s; CPU " << six_cpu_s << " s / " << pm_cpu_s << " s (ratio " << pm_cpu_s / six_cpu_s << ")");
+#if RLVSIM_TEST_UNDER_SANITIZER
+  // ASan and UBSan slow the two runs by different factors (the point mass
+  // spends more of its time in setup and output): no cost bound there.
+  MESSAGE("sanitizer build: the cost ratio is reported, not asserted");
+#else
   CHECK(pm_cpu_s <= 0.2 * six_cpu_s);
+#endif
 }
 
 TEST_CASE("point mass: a config that asks for it without a mission is a config error naming /dynamics") {
