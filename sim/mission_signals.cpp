@@ -1,5 +1,6 @@
 #include "sim/mission_signals.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "model/trajectory_geometry.h"
@@ -9,6 +10,14 @@ namespace rlvsim {
 namespace {
 constexpr double kStandardGravity = 9.80665;  // [m/s^2] g0 (3rd CGPM), for load factors
 }  // namespace
+
+Eigen::Vector3d booster_acceleration_eci(const FlightEnvironment& environment, const BoosterBodyParameters& booster,
+                                         double booster_mass_kg, const MissionSignals& s) {
+  const Eigen::Vector3d v_rel = s.booster_v_eci - environment.omega_earth_eci().cross(s.booster_r_eci);
+  const double rho = environment.atmosphere().at(std::max(s.booster_altitude_m, 0.0)).density_kg_m3;
+  const Eigen::Vector3d drag = -0.5 * rho * v_rel.norm() * v_rel * booster.drag_coefficient * booster.reference_area_m2;
+  return environment.gravity().acceleration_eci(s.booster_r_eci) + drag / std::max(booster_mass_kg, 1.0);
+}
 
 void MissionOutputSignals::locate_booster(MissionSignals& s) const {
   const Eigen::Vector3d rb_ecef = s.flight.C_ecef_from_eci * s.booster_r_eci;

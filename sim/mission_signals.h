@@ -25,6 +25,7 @@
 #include "sim/core_signals.h"
 #include "sim/flight_environment.h"
 #include "sim/flight_signals.h"
+#include "sim/mission_config.h"
 #include "sim/mission_phases.h"
 
 namespace rlvsim {
@@ -95,6 +96,12 @@ class MissionOutputSignals {
   Ellipsoid::Geodetic launch_point_;
   double launch_azimuth_rad_;
 };
+
+/// [m/s^2] the spent booster's acceleration in ECI after separation (3-DOF,
+/// ballistic): gravitation and the drag of its C_D A on the Earth-relative
+/// velocity, from s.booster_r_eci, s.booster_v_eci and s.booster_altitude_m.
+Eigen::Vector3d booster_acceleration_eci(const FlightEnvironment& environment, const BoosterBodyParameters& booster,
+                                         double booster_mass_kg, const MissionSignals& s);
 
 /// The mission's output signals: the core set, then the mission's, then two
 /// per actuator (deflection_<name>, command_<name>). rotational = false (the

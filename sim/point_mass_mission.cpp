@@ -268,12 +268,8 @@ RhsStatus PointMassMissionSystem::evaluate(double t, std::span<const double> y, 
   } else if (mode_.booster_impacted) {
     booster_position_eci_.vec<3>(ydot).setZero();
   } else {
-    const Eigen::Vector3d v_rel = s.booster_v_eci - environment_.omega_earth_eci().cross(s.booster_r_eci);
-    const double rho = environment_.atmosphere().at(std::max(s.booster_altitude_m, 0.0)).density_kg_m3;
-    const Eigen::Vector3d drag = -0.5 * rho * v_rel.norm() * v_rel * mission_.booster.drag_coefficient *
-                                 mission_.booster.reference_area_m2;
     booster_velocity_eci_.vec<3>(ydot) =
-        environment_.gravity().acceleration_eci(s.booster_r_eci) + drag / std::max(mode_.booster_mass_kg, 1.0);
+        booster_acceleration_eci(environment_, mission_.booster, mode_.booster_mass_kg, s);
   }
   return all_finite(ydot) ? RhsStatus::kOk : RhsStatus::kFatal;
 }
