@@ -340,8 +340,8 @@ int main(int argc, char** argv) {
   out["mission"] = six_dof.name;
   out["default_solver"] = {{"integrator", rlvsim::to_string(d.kind)}, {"rtol", d.rtol}, {"max_step_s", d.max_step}};
   out["settings"] = nlohmann::json::array();
-  std::printf("\n%-20s %9s %5s %8s %9s %7s %8s %6s %6s %6s %11s %11s %s\n", "setting", "wall [s]", "runs", "steps",
-              "RHS", "Jac", "roots", "errf", "nlcf", "rest", "|dr_td| [m]", "max dt_ev[s]", "(worst event, unmatched)");
+  std::printf("\n%-20s %9s %5s %8s %9s %7s %6s %8s %6s %6s %6s %11s %11s %s\n", "setting", "wall [s]", "runs", "steps",
+              "RHS", "Jac", "LU", "roots", "errf", "nlcf", "rest", "|dr_td| [m]", "max dt_ev[s]", "(worst event, unmatched)");
   for (const Setting& s : settings) {
     if (!selected(only, s.label) || (quick && s.slow)) continue;
     const rlvsim::SimConfig c = configure(s.point_mass ? point_mass : six_dof, s, false);
@@ -364,8 +364,8 @@ int main(int argc, char** argv) {
     const double dr = (o.r_ecef_end - ref.r_ecef_end).norm();
     const EventComparison ev = compare_events(o.events, ref.events);
     const auto& st = o.stats;
-    std::printf("%-20s %9.3f %5zu %8ld %9ld %7ld %8ld %6ld %6ld %6ld %11.3e %11.3e (%s, %d)\n", s.label.c_str(), wall,
-                walls.size(), st.steps, st.rhs_evaluations, st.jacobian_evaluations, st.root_evaluations,
+    std::printf("%-20s %9.3f %5zu %8ld %9ld %7ld %6ld %8ld %6ld %6ld %6ld %11.3e %11.3e (%s, %d)\n", s.label.c_str(), wall,
+                walls.size(), st.steps, st.rhs_evaluations, st.jacobian_evaluations, st.linear_setups, st.root_evaluations,
                 st.error_test_failures, st.nonlinear_convergence_failures, st.restarts, dr, ev.max_error_s,
                 ev.worst.c_str(), ev.unmatched);
     if (list_events) {
@@ -383,6 +383,7 @@ int main(int argc, char** argv) {
                                {"steps", st.steps},
                                {"rhs_evaluations", st.rhs_evaluations},
                                {"jacobian_evaluations", st.jacobian_evaluations},
+                               {"linear_setups", st.linear_setups},
                                {"root_evaluations", st.root_evaluations},
                                {"error_test_failures", st.error_test_failures},
                                {"nonlinear_iterations", st.nonlinear_iterations},

@@ -371,7 +371,11 @@ double Table::interpolate_linear(const double* x) const {
     t[d] = (xd - b[i]) / (b[i + 1] - b[i]);
     base += i * stride_[d];
   }
+  return blend_cell<D>(base, t.data());
+}
 
+template <std::size_t D>
+double Table::blend_cell(std::size_t base, const double* t) const {
   // Cell corners: bit (D - 1 - d) of k selects the upper side of axis d.
   constexpr std::size_t kCorners = std::size_t{1} << D;
   std::array<double, kCorners> corner{};
@@ -392,6 +396,138 @@ double Table::interpolate_linear(const double* x) const {
     }
   }
   return corner[0];
+}
+
+AxisLocation Table::locate(std::size_t axis, double x) const {
+  if (axis >= axes_.size()) {
+    throw std::invalid_argument(table_prefix(name_) + "locate on axis " + std::to_string(axis) + " of a " +
+                                std::to_string(axes_.size()) + "-axis table");
+  }
+  // The steps of interpolate_linear for one axis.
+  AxisLocation where;
+  where.x = x;
+  where.x_edge = x;
+  if (!apply_edge_policy(axis, where.x_edge)) {
+    where.nan = true;
+    return where;
+  }
+  const std::vector<double>& b = axes_[axis].breakpoints;
+  if (b.size() == 1) return where;  // cell 0, t = 0
+  where.cell = cell_of(b.data(), b.size(), where.x_edge);
+  where.t = (where.x_edge - b[where.cell]) / (b[where.cell + 1] - b[where.cell]);
+  return where;
+}
+
+bool Table::same_axis(std::size_t d, const Table& other, std::size_t other_d) const {
+  if (d >= axes_.size() || other_d >= other.axes_.size()) return false;
+  const TableAxis& a = axes_[d];
+  const TableAxis& o = other.axes_[other_d];
+  return a.name == o.name && a.breakpoints == o.breakpoints && a.edge == o.edge && a.interpolation == o.interpolation;
+}
+
+void Table::check_located(std::span<const AxisLocation> where, std::size_t axis) const {
+  if (where.size() != axes_.size()) throw_wrong_arity(where.size());
+  if (axis != kMaxDimensions && axis >= axes_.size()) {
+    throw std::invalid_argument(table_prefix(name_) + "slope along axis " + std::to_string(axis) + " of a " +
+                                std::to_string(axes_.size()) + "-axis table");
+  }
+}
+
+double Table::blend_located(std::span<const AxisLocation> where, std::size_t face, double face_t) const {
+  std::array<double, kMaxDimensions> t{};
+  std::size_t base = 0;
+  for (std::size_t d = 0; d < where.size(); ++d) {
+    if (where[d].nan) return std::numeric_limits<double>::quiet_NaN();
+    base += where[d].cell * stride_[d];
+    t[d] = d == face ? face_t : where[d].t;
+  }
+  switch (where.size()) {
+    case 0: return values_[0];
+    case 1: return blend_cell<1>(base, t.data());
+    case 2: return blend_cell<2>(base, t.data());
+    case 3: return blend_cell<3>(base, t.data());
+    default: return blend_cell<4>(base, t.data());
+  }
+}
+
+double Table::at(std::span<const AxisLocation> where) const {
+  check_located(where, kMaxDimensions);
+  if (!all_linear_) {
+    std::array<double, kMaxDimensions> x{};
+    for (std::size_t d = 0; d < where.size(); ++d) x[d] = where[d].x;
+    return interpolate(x.data(), where.size());
+  }
+  return blend_located(where, kMaxDimensions, 0.0);
+}
+
+double Table::one_sided_slope_located(std::span<const AxisLocation> where, std::size_t axis, bool right) const {
+  // one_sided_slope() for an all-linear table, with the other axes located:
+  // the interpolant on the two faces of the slope's cell, b_i and b_{i+1},
+  // is the blend at t = 0 and t = 1 of that cell (exact there).
+  const std::vector<double>& b = axes_[axis].breakpoints;
+  const std::size_t nb = b.size();
+  const double xa = where[axis].x;
+  const EdgePolicy edge = axes_[axis].edge;
+  if (std::isnan(xa)) {
+    if (edge == EdgePolicy::kError) throw_out_of_range(axis, xa);
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  if (edge == EdgePolicy::kError && !(xa >= b.front() && xa <= b.back())) throw_out_of_range(axis, xa);
+  if (nb == 1) return 0.0;
+  std::size_t i = 0;
+  if (right) {
+    if (xa >= b.back() || xa < b.front()) {
+      if (edge != EdgePolicy::kExtrapolate) return 0.0;
+      i = xa < b.front() ? 0 : nb - 2;
+    } else {
+      i = where[axis].cell;
+    }
+  } else {
+    if (xa <= b.front() || xa > b.back()) {
+      if (edge != EdgePolicy::kExtrapolate) return 0.0;
+      i = xa <= b.front() ? 0 : nb - 2;
+    } else {
+      i = where[axis].cell;
+      if (xa == b[i] && i > 0) --i;
+    }
+  }
+  std::array<AxisLocation, kMaxDimensions> face{};
+  std::copy(where.begin(), where.end(), face.begin());
+  face[axis].cell = i;
+  face[axis].nan = false;
+  const std::span<const AxisLocation> f(face.data(), where.size());
+  const double upper = blend_located(f, axis, 1.0);
+  const double lower = blend_located(f, axis, 0.0);
+  return (upper - lower) / (b[i + 1] - b[i]);
+}
+
+double Table::right_slope(std::span<const AxisLocation> where, std::size_t axis) const {
+  check_located(where, axis);
+  if (!all_linear_) {
+    std::array<double, kMaxDimensions> x{};
+    for (std::size_t d = 0; d < where.size(); ++d) x[d] = where[d].x;
+    return right_slope(std::span<const double>(x.data(), where.size()), axis);
+  }
+  return one_sided_slope_located(where, axis, true);
+}
+
+double Table::central_slope(std::span<const AxisLocation> where, std::size_t axis) const {
+  check_located(where, axis);
+  if (!all_linear_) {
+    std::array<double, kMaxDimensions> x{};
+    for (std::size_t d = 0; d < where.size(); ++d) x[d] = where[d].x;
+    return central_slope(std::span<const double>(x.data(), where.size()), axis);
+  }
+  // As central_slope(x, axis): strictly inside a cell one side suffices.
+  if (axes_[axis].interpolation == TableInterpolation::kLinear) {
+    const std::vector<double>& b = axes_[axis].breakpoints;
+    const double xa = where[axis].x;
+    if (b.size() > 1 && xa > b.front() && xa < b.back()) {
+      const std::size_t i = where[axis].cell;
+      if (xa > b[i] && xa < b[i + 1]) return one_sided_slope_located(where, axis, true);
+    }
+  }
+  return 0.5 * (one_sided_slope_located(where, axis, false) + one_sided_slope_located(where, axis, true));
 }
 
 double Table::one_sided_slope(std::span<const double> x, std::size_t axis, bool right) const {

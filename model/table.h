@@ -101,6 +101,18 @@ struct TableAxis {
   TableInterpolation interpolation = TableInterpolation::kLinear;
 };
 
+/// Where a query falls along one axis of a Table (Table::locate): what a
+/// lookup needs of that coordinate. Tables with the same axis (Table::same_axis:
+/// same breakpoints, edge policy and interpolation) can share one location, so
+/// that a model looking up several tables at one point searches each axis once.
+struct AxisLocation {
+  double x = 0.0;        ///< [axis unit] the query as given
+  double x_edge = 0.0;   ///< [axis unit] after the edge policy (clamped under kClamp)
+  std::size_t cell = 0;  ///< i with b_i <= x_edge < b_{i+1} (the end cells beyond the ends); 0 on a 1-point axis
+  double t = 0.0;        ///< [-] (x_edge - b_i) / (b_{i+1} - b_i); 0 on a 1-point axis
+  bool nan = false;      ///< the query is NaN: a lookup through this location is NaN
+};
+
 class Table {
  public:
   static constexpr std::size_t kMaxDimensions = 4;
@@ -141,6 +153,22 @@ class Table {
   /// the end cell's slope.
   double central_slope(std::span<const double> x, std::size_t axis) const;
 
+  /// Located lookups: the same numbers as operator(), right_slope and
+  /// central_slope bit for bit, from locations of every axis (where[d] =
+  /// locate(d, x_d), or the location of an axis for which same_axis holds).
+  /// Cheaper when several tables share the locations: the lookup is then the
+  /// corner blend alone (on a table with a cubic axis it is the full lookup).
+  /// locate() applies the axis's edge policy (std::out_of_range under kError);
+  /// where.size() must equal dimensions() (std::invalid_argument otherwise).
+  AxisLocation locate(std::size_t axis, double x) const;
+  double at(std::span<const AxisLocation> where) const;
+  double right_slope(std::span<const AxisLocation> where, std::size_t axis) const;
+  double central_slope(std::span<const AxisLocation> where, std::size_t axis) const;
+  /// Whether axis d of this table and axis other_d of `other` are the same
+  /// (name, breakpoints, edge policy, interpolation), so a location on one
+  /// serves the other.
+  bool same_axis(std::size_t d, const Table& other, std::size_t other_d) const;
+
   const std::string& name() const { return name_; }
   std::size_t dimensions() const { return axes_.size(); }
   const TableAxis& axis(std::size_t i) const { return axes_.at(i); }
@@ -153,6 +181,15 @@ class Table {
   /// The multilinear blend on D axes (every axis linear).
   template <std::size_t D>
   double interpolate_linear(const double* x) const;
+  /// The corner blend of the cell with lower corner `base` (offset in values_)
+  /// and local coordinates t (every axis linear).
+  template <std::size_t D>
+  double blend_cell(std::size_t base, const double* t) const;
+  /// blend_cell at located coordinates, axis `face` (if < D) at t = face_t instead.
+  double blend_located(std::span<const AxisLocation> where, std::size_t face, double face_t) const;
+  /// Slope along a linear axis from located coordinates (right = true: from the right).
+  double one_sided_slope_located(std::span<const AxisLocation> where, std::size_t axis, bool right) const;
+  void check_located(std::span<const AxisLocation> where, std::size_t axis) const;
   /// The general tensor-product path (some axis cubic); derivative_axis <
   /// dimensions() differentiates along that axis instead.
   double interpolate_weighted(const double* x, std::size_t derivative_axis) const;

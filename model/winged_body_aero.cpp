@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -133,29 +134,128 @@ WingedBodyAero::WingedBodyAero(WingedBodyAeroParameters parameters) : p_(std::mo
   check_beta_sign_rule(p_.lateral_basic.CY, "lateral basic CY");
   check_beta_sign_rule(p_.lateral_basic.Cn, "lateral basic Cn");
   check_beta_sign_rule(p_.lateral_basic.Cl, "lateral basic Cl");
+  plan_lookups();
+}
+
+std::array<const Table*, 3> WingedBodyAero::group_tables(Group g) const {
+  const auto lon = [](const LongitudinalTables& t) { return std::array<const Table*, 3>{&t.CL, &t.CD, &t.Cm}; };
+  const auto lat = [](const LateralTables& t) { return std::array<const Table*, 3>{&t.CY, &t.Cn, &t.Cl}; };
+  switch (g) {
+    case kBasic: return lon(p_.basic);
+    case kElevon: return lon(p_.elevon);
+    case kBodyFlap: return lon(p_.body_flap);
+    case kSpeedBrake: return lon(p_.speed_brake);
+    case kLateralBasic: return lat(p_.lateral_basic);
+    case kLateralElevon: return lat(p_.lateral_elevon_per_rad_beta);
+    case kLateralSpeedBrake: return lat(p_.lateral_speed_brake_per_rad_beta);
+    case kAileron: return lat(p_.aileron_per_rad);
+    case kRudder: return lat(p_.rudder_per_rad);
+    case kPitchDamping: return {&p_.Cmq, nullptr, nullptr};
+    default: return {nullptr, nullptr, nullptr};
+  }
+}
+
+void WingedBodyAero::plan_lookups() {
+  // A group's tables share its first table's locations when they have the
+  // same axes; groups share (mach, alpha) locations when their first tables
+  // have the same mach and alpha axes (most of the Shuttle files do).
+  for (std::size_t g = 0; g < kGroupCount; ++g) {
+    const auto tables = group_tables(static_cast<Group>(g));
+    const Table& key = *tables[0];
+    plan_.family[g] = g;
+    plan_.located[g] = {false, false, false};
+    if (key.dimensions() < 2) continue;  // a constant: nothing to locate
+    for (std::size_t f = 0; f < g; ++f) {
+      const Table& other = *group_tables(static_cast<Group>(f))[0];
+      if (plan_.located[f][0] && plan_.family[f] == f && key.same_axis(0, other, 0) && key.same_axis(1, other, 1)) {
+        plan_.family[g] = f;
+        break;
+      }
+    }
+    for (std::size_t c = 0; c < 3; ++c) {
+      const Table* t = tables[c];
+      if (t == nullptr || t->dimensions() != key.dimensions()) continue;
+      bool same = true;
+      for (std::size_t d = 0; d < key.dimensions(); ++d) same = same && t->same_axis(d, key, d);
+      plan_.located[g][c] = same;
+    }
+  }
+}
+
+const std::array<AxisLocation, 2>& WingedBodyAero::mach_alpha(MachAlpha& ma, Group g) const {
+  const std::size_t f = plan_.family[g];
+  if (!ma.found[f]) {
+    const Table& key = *group_tables(static_cast<Group>(f))[0];
+    ma.where[f] = {key.locate(0, ma.mach), key.locate(1, ma.alpha_rad)};
+    ma.found[f] = true;
+  }
+  return ma.where[f];
+}
+
+double WingedBodyAero::lookup_one(Group g, std::size_t c, MachAlpha& ma, double x2, const AxisLocation* third) const {
+  const Table& t = *group_tables(g)[c];
+  if (!plan_.located[g][c]) return lookup(t, ma.mach, ma.alpha_rad, x2);
+  const std::array<AxisLocation, 2>& m_a = mach_alpha(ma, g);
+  std::array<AxisLocation, 3> where{m_a[0], m_a[1], AxisLocation{}};
+  if (t.dimensions() == 3) where[2] = third != nullptr ? *third : t.locate(2, x2);
+  return t.at(std::span<const AxisLocation>(where.data(), t.dimensions()));
+}
+
+std::array<double, 3> WingedBodyAero::lookup_group(Group g, MachAlpha& ma, double x2) const {
+  const auto tables = group_tables(g);
+  // The deflection (or beta) located once, on the first table, for the tables that share its axes.
+  std::optional<AxisLocation> third;
+  if (plan_.located[g][0] && tables[0]->dimensions() == 3) third = tables[0]->locate(2, x2);
+  std::array<double, 3> out{0.0, 0.0, 0.0};
+  for (std::size_t c = 0; c < 3; ++c) {
+    if (tables[c] != nullptr) out[c] = lookup_one(g, c, ma, x2, third ? &*third : nullptr);
+  }
+  return out;
+}
+
+double WingedBodyAero::slope_one(Group g, std::size_t c, MachAlpha& ma, double x2, bool central) const {
+  const Table& t = *group_tables(g)[c];
+  if (t.dimensions() != 3) return 0.0;
+  if (!plan_.located[g][c]) {
+    const std::array<double, 3> x{ma.mach, ma.alpha_rad, x2};
+    return central ? t.central_slope(x, 2) : t.right_slope(x, 2);
+  }
+  const std::array<AxisLocation, 2>& m_a = mach_alpha(ma, g);
+  const std::array<AxisLocation, 3> where{m_a[0], m_a[1], t.locate(2, x2)};
+  return central ? t.central_slope(std::span<const AxisLocation>(where), 2)
+                 : t.right_slope(std::span<const AxisLocation>(where), 2);
 }
 
 WingedBodyLongitudinal WingedBodyAero::longitudinal(double M, double a, const SurfaceDeflections& d) const {
+  MachAlpha ma;
+  ma.mach = M;
+  ma.alpha_rad = a;
+  return longitudinal(ma, d);
+}
+
+WingedBodyLongitudinal WingedBodyAero::longitudinal(MachAlpha& ma, const SurfaceDeflections& d) const {
   // Eq. 24, 25, 28: basic + four elevons + body flap + speed brake.
   const std::array<double, 4> elevons{d.inner_left_elevon_rad, d.inner_right_elevon_rad, d.outer_left_elevon_rad,
                                       d.outer_right_elevon_rad};
-  const double sb = d.speed_brake_rad;
+  const std::array<double, 3> basic = lookup_group(kBasic, ma, 0.0);
   WingedBodyLongitudinal c;
-  c.CL = lookup(p_.basic.CL, M, a);
-  c.CD = lookup(p_.basic.CD, M, a);
-  c.Cm = lookup(p_.basic.Cm, M, a);
+  c.CL = basic[0];
+  c.CD = basic[1];
+  c.Cm = basic[2];
   double elevon_CL = 0.0, elevon_CD = 0.0, elevon_Cm = 0.0;
-  for (double de : elevons) {
-    elevon_CL += lookup(p_.elevon.CL, M, a, de);
-    elevon_CD += lookup(p_.elevon.CD, M, a, de);
-    elevon_Cm += lookup(p_.elevon.Cm, M, a, de);
+  std::array<double, 3> panel{};
+  for (std::size_t i = 0; i < elevons.size(); ++i) {
+    // A panel at the deflection of the one before it (all four at zero, say) reuses its look-up.
+    if (i == 0 || !(elevons[i] == elevons[i - 1])) panel = lookup_group(kElevon, ma, elevons[i]);
+    elevon_CL += panel[0];
+    elevon_CD += panel[1];
+    elevon_Cm += panel[2];
   }
-  c.CL += p_.elevon_panel_share * elevon_CL + lookup(p_.body_flap.CL, M, a, d.body_flap_rad) +
-          lookup(p_.speed_brake.CL, M, a, sb);
-  c.CD += p_.elevon_panel_share * elevon_CD + lookup(p_.body_flap.CD, M, a, d.body_flap_rad) +
-          lookup(p_.speed_brake.CD, M, a, sb);
-  c.Cm += p_.elevon_panel_share * elevon_Cm + lookup(p_.body_flap.Cm, M, a, d.body_flap_rad) +
-          lookup(p_.speed_brake.Cm, M, a, sb);
+  const std::array<double, 3> flap = lookup_group(kBodyFlap, ma, d.body_flap_rad);
+  const std::array<double, 3> brake = lookup_group(kSpeedBrake, ma, d.speed_brake_rad);
+  c.CL += p_.elevon_panel_share * elevon_CL + flap[0] + brake[0];
+  c.CD += p_.elevon_panel_share * elevon_CD + flap[1] + brake[1];
+  c.Cm += p_.elevon_panel_share * elevon_Cm + flap[2] + brake[2];
   // Dispersion of the static build-up (file comment).
   const WingedBodyAeroUncertainty& u = p_.uncertainty;
   c.CL = u.CL.apply(c.CL);
@@ -165,6 +265,13 @@ WingedBodyLongitudinal WingedBodyAero::longitudinal(double M, double a, const Su
 }
 
 WingedBodyLateral WingedBodyAero::lateral(double M, double a, double beta, const SurfaceDeflections& d) const {
+  MachAlpha ma;
+  ma.mach = M;
+  ma.alpha_rad = a;
+  return lateral(ma, beta, d);
+}
+
+WingedBodyLateral WingedBodyAero::lateral(MachAlpha& ma, double beta, const SurfaceDeflections& d) const {
   // Eq. 26, 29, 30 without the rate terms.
   const double sb = d.speed_brake_rad;
   const double de_mean =
@@ -174,19 +281,18 @@ WingedBodyLateral WingedBodyAero::lateral(double M, double a, double beta, const
   const double dr = p_.rudder_share * (d.left_rudder_rad + d.right_rudder_rad);
   const double sign_beta = (beta > 0.0) - (beta < 0.0);
   const double abs_beta = std::abs(beta);
-  auto term = [&](const Table& basic, const Table& per_beta_e, const Table& per_beta_sb, const Table& ail,
-                  const Table& rud) {
-    return sign_beta * lookup(basic, M, a, abs_beta) +
-           (lookup(per_beta_e, M, a, de_mean) + lookup(per_beta_sb, M, a, sb)) * beta +
-           lookup(ail, M, a, de_mean) * da + lookup(rud, M, a, sb) * dr;
+  const std::array<double, 3> basic = lookup_group(kLateralBasic, ma, abs_beta);
+  const std::array<double, 3> per_beta_e = lookup_group(kLateralElevon, ma, de_mean);
+  const std::array<double, 3> per_beta_sb = lookup_group(kLateralSpeedBrake, ma, sb);
+  const std::array<double, 3> ail = lookup_group(kAileron, ma, de_mean);
+  const std::array<double, 3> rud = lookup_group(kRudder, ma, sb);
+  const auto term = [&](std::size_t k) {
+    return sign_beta * basic[k] + (per_beta_e[k] + per_beta_sb[k]) * beta + ail[k] * da + rud[k] * dr;
   };
   WingedBodyLateral c;
-  c.CS = term(p_.lateral_basic.CY, p_.lateral_elevon_per_rad_beta.CY, p_.lateral_speed_brake_per_rad_beta.CY,
-              p_.aileron_per_rad.CY, p_.rudder_per_rad.CY);
-  c.Cn = term(p_.lateral_basic.Cn, p_.lateral_elevon_per_rad_beta.Cn, p_.lateral_speed_brake_per_rad_beta.Cn,
-              p_.aileron_per_rad.Cn, p_.rudder_per_rad.Cn);
-  c.Cl = term(p_.lateral_basic.Cl, p_.lateral_elevon_per_rad_beta.Cl, p_.lateral_speed_brake_per_rad_beta.Cl,
-              p_.aileron_per_rad.Cl, p_.rudder_per_rad.Cl);
+  c.CS = term(0);
+  c.Cn = term(1);
+  c.Cl = term(2);
   const WingedBodyAeroUncertainty& u = p_.uncertainty;
   c.CS = u.CS.apply(c.CS);
   c.Cn = u.Cn.apply(c.Cn);
@@ -196,8 +302,11 @@ WingedBodyLateral WingedBodyAero::lateral(double M, double a, double beta, const
 
 WingedBodyAeroCoefficients WingedBodyAero::build_up(double M, double a, double beta, double p_hat, double q_hat,
                                                     double r_hat, const SurfaceDeflections& d) const {
-  const WingedBodyLongitudinal lon = longitudinal(M, a, d);
-  const WingedBodyLateral lat = lateral(M, a, beta, d);
+  MachAlpha ma;
+  ma.mach = M;
+  ma.alpha_rad = a;
+  const WingedBodyLongitudinal lon = longitudinal(ma, d);
+  const WingedBodyLateral lat = lateral(ma, beta, d);
   WingedBodyAeroCoefficients c;
   c.CL = lon.CL;
   c.CD = lon.CD;
@@ -210,7 +319,7 @@ WingedBodyAeroCoefficients WingedBodyAero::build_up(double M, double a, double b
   const WingedBodyAeroUncertainty& u = p_.uncertainty;
   c.Cl += u.Cl.scale * (lookup(p_.Clp, M) * p_hat + lookup(p_.Clr, M) * r_hat);
   c.Cn += u.Cn.scale * (lookup(p_.Cnp, M) * p_hat + lookup(p_.Cnr, M) * r_hat);
-  c.Cm += u.Cm.scale * (lookup(p_.Cmq, M, a) * q_hat);
+  c.Cm += u.Cm.scale * (lookup_one(kPitchDamping, 0, ma, 0.0) * q_hat);
   return c;
 }
 
@@ -252,20 +361,13 @@ double WingedBodyAero::cm_about_cm(double mach, double alpha_rad, const SurfaceD
   return c.Cm + arm_body_m.cross(CF_body).y() / p_.reference_chord_m;
 }
 
-namespace {
-
-/// Central slope of a longitudinal table set along its deflection axis (2),
-/// times the coefficients' dispersion scales; a 0-D (constant) table has none.
-WingedBodyLongitudinal central_slopes(const LongitudinalTables& t, double M, double a, double delta,
-                                      const WingedBodyAeroUncertainty& u) {
-  const std::array<double, 3> x{M, a, delta};
-  const auto slope = [&](const Table& table) {
-    return table.dimensions() == 3 ? table.central_slope(x, 2) : 0.0;
-  };
-  return {u.CL.scale * slope(t.CL), u.CD.scale * slope(t.CD), u.Cm.scale * slope(t.Cm)};
+WingedBodyLongitudinal WingedBodyAero::central_slopes(Group g, MachAlpha& ma, double delta) const {
+  // Along the deflection axis (2), times the coefficients' dispersion
+  // scales; a 0-D (constant) table has none.
+  const WingedBodyAeroUncertainty& u = p_.uncertainty;
+  return {u.CL.scale * slope_one(g, 0, ma, delta, true), u.CD.scale * slope_one(g, 1, ma, delta, true),
+          u.Cm.scale * slope_one(g, 2, ma, delta, true)};
 }
-
-}  // namespace
 
 double WingedBodyAero::pitch_moment_slope_about_cm(double alpha_rad, const WingedBodyLongitudinal& slope,
                                                    const Eigen::Vector3d& cm_body_m) const {
@@ -279,6 +381,14 @@ double WingedBodyAero::pitch_moment_slope_about_cm(double alpha_rad, const Winge
 PitchControlDerivatives WingedBodyAero::pitch_control_slopes(double mach, double alpha_rad,
                                                              const SurfaceDeflections& d,
                                                              const Eigen::Vector3d& cm_body_m) const {
+  MachAlpha ma;
+  ma.mach = mach;
+  ma.alpha_rad = alpha_rad;
+  return pitch_control_slopes(ma, d, cm_body_m);
+}
+
+PitchControlDerivatives WingedBodyAero::pitch_control_slopes(MachAlpha& ma, const SurfaceDeflections& d,
+                                                             const Eigen::Vector3d& cm_body_m) const {
   PitchControlDerivatives out;
   // All four elevons together: k_e times the sum of each panel's slope (one
   // look-up set when they share a deflection, as at zero).
@@ -287,7 +397,7 @@ PitchControlDerivatives WingedBodyAero::pitch_control_slopes(double mach, double
   WingedBodyLongitudinal e{0.0, 0.0, 0.0};
   const bool equal = elevons[1] == elevons[0] && elevons[2] == elevons[0] && elevons[3] == elevons[0];
   for (std::size_t i = 0; i < (equal ? 1U : 4U); ++i) {
-    const WingedBodyLongitudinal s = central_slopes(p_.elevon, mach, alpha_rad, elevons[i], p_.uncertainty);
+    const WingedBodyLongitudinal s = central_slopes(kElevon, ma, elevons[i]);
     const double n = equal ? 4.0 : 1.0;
     e.CL += n * s.CL;
     e.CD += n * s.CD;
@@ -296,10 +406,9 @@ PitchControlDerivatives WingedBodyAero::pitch_control_slopes(double mach, double
   e.CL *= p_.elevon_panel_share;
   e.CD *= p_.elevon_panel_share;
   e.Cm *= p_.elevon_panel_share;
-  out.dCm_d_elevon_per_rad = pitch_moment_slope_about_cm(alpha_rad, e, cm_body_m);
+  out.dCm_d_elevon_per_rad = pitch_moment_slope_about_cm(ma.alpha_rad, e, cm_body_m);
   out.dCm_d_body_flap_per_rad =
-      pitch_moment_slope_about_cm(alpha_rad, central_slopes(p_.body_flap, mach, alpha_rad, d.body_flap_rad, p_.uncertainty),
-                                  cm_body_m);
+      pitch_moment_slope_about_cm(ma.alpha_rad, central_slopes(kBodyFlap, ma, d.body_flap_rad), cm_body_m);
   return out;
 }
 
@@ -312,13 +421,14 @@ PitchControlDerivatives WingedBodyAero::pitch_control(double mach, double alpha_
 }
 
 SurfaceEffectiveness WingedBodyAero::surface_effectiveness(double mach, double alpha_rad) const {
-  const std::array<double, 3> x{mach, alpha_rad, 0.0};
+  MachAlpha ma;
+  ma.mach = mach;
+  ma.alpha_rad = alpha_rad;
   SurfaceEffectiveness e;
   const WingedBodyAeroUncertainty& u = p_.uncertainty;
-  e.dCl_d_aileron_per_rad = u.Cl.scale * lookup(p_.aileron_per_rad.Cl, mach, alpha_rad, 0.0);
-  e.dCn_d_rudder_per_rad = u.Cn.scale * lookup(p_.rudder_per_rad.Cn, mach, alpha_rad, 0.0);
-  e.dCm_d_speed_brake_per_rad =
-      u.Cm.scale * (p_.speed_brake.Cm.dimensions() == 3 ? p_.speed_brake.Cm.right_slope(x, 2) : 0.0);
+  e.dCl_d_aileron_per_rad = u.Cl.scale * lookup_one(kAileron, 2, ma, 0.0);
+  e.dCn_d_rudder_per_rad = u.Cn.scale * lookup_one(kRudder, 1, ma, 0.0);
+  e.dCm_d_speed_brake_per_rad = u.Cm.scale * slope_one(kSpeedBrake, 2, ma, 0.0, false);
   return e;
 }
 

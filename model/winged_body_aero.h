@@ -75,6 +75,8 @@
 // arguments; the piecewise-linear tables are continuous, so there is no
 // discrete mode and no event function.
 
+#include <array>
+
 #include <Eigen/Dense>
 
 #include "model/aero_uncertainty.h"
@@ -232,6 +234,43 @@ class WingedBodyAero {
   const WingedBodyAeroParameters& parameters() const { return p_; }
 
  private:
+  /// The tables of one data file, looked up together (winged_body_aero.cpp):
+  /// CL, CD, Cm of a longitudinal set, CY, Cn, Cl of a lateral one, Cmq alone.
+  enum Group : std::size_t {
+    kBasic, kElevon, kBodyFlap, kSpeedBrake, kLateralBasic, kLateralElevon, kLateralSpeedBrake, kAileron, kRudder,
+    kPitchDamping, kGroupCount
+  };
+  /// The (mach, alpha) locations of one query on every group's grid, each
+  /// found on first use (mach_alpha()).
+  struct MachAlpha {
+    double mach = 0.0, alpha_rad = 0.0;
+    std::array<std::array<AxisLocation, 2>, kGroupCount> where{};
+    std::array<bool, kGroupCount> found{};
+  };
+  /// Look-up sharing, fixed at construction: the group whose (mach, alpha)
+  /// axes a group shares (itself if none before it), and which of its
+  /// tables can use its located coordinates (same axes as its first table).
+  struct LookupPlan {
+    std::array<std::size_t, kGroupCount> family{};
+    std::array<std::array<bool, 3>, kGroupCount> located{};
+  };
+  std::array<const Table*, 3> group_tables(Group g) const;
+  void plan_lookups();
+  const std::array<AxisLocation, 2>& mach_alpha(MachAlpha& ma, Group g) const;
+  /// Table c of group g at (mach, alpha[, x2]) (x2 located on the spot, or
+  /// passed in `third` when already located on the group's first table).
+  double lookup_one(Group g, std::size_t c, MachAlpha& ma, double x2, const AxisLocation* third = nullptr) const;
+  /// The group's tables at (mach, alpha[, x2]); a missing (null) table gives 0.
+  std::array<double, 3> lookup_group(Group g, MachAlpha& ma, double x2) const;
+  /// Slope of table c of group g along its axis 2 at (mach, alpha, x2): central or from the right.
+  double slope_one(Group g, std::size_t c, MachAlpha& ma, double x2, bool central) const;
+  /// Central slopes along the deflection axis of a longitudinal group (times the dispersion scales).
+  WingedBodyLongitudinal central_slopes(Group g, MachAlpha& ma, double delta) const;
+  WingedBodyLongitudinal longitudinal(MachAlpha& ma, const SurfaceDeflections& d) const;
+  WingedBodyLateral lateral(MachAlpha& ma, double beta_rad, const SurfaceDeflections& d) const;
+  PitchControlDerivatives pitch_control_slopes(MachAlpha& ma, const SurfaceDeflections& d,
+                                               const Eigen::Vector3d& cm_body_m) const;
+
   /// Coefficients with the rates already normalised (p b/2V, q c/2V, r b/2V).
   WingedBodyAeroCoefficients build_up(double mach, double alpha_rad, double beta_rad, double p_hat,
                                       double q_hat, double r_hat, const SurfaceDeflections& d) const;
@@ -243,6 +282,7 @@ class WingedBodyAero {
                      const Eigen::Vector3d& cm_body_m, double* CL, double* CD) const;
 
   WingedBodyAeroParameters p_;
+  LookupPlan plan_;
 };
 
 }  // namespace rlvsim

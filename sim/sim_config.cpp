@@ -256,7 +256,7 @@ InitialConditions parse_initial(const ConfigNode& n) {
 void parse_solver(const ConfigNode& n, SimConfig& c) {
   n.expect_only({"integrator", "rtol", "max_step_s", "fixed_step_s", "max_steps", "max_order",
                  "quaternion_norm_gain_1_s", "absolute_tolerance", "jacobian_max_age_steps",
-                 "linear_setup_max_age_steps", "linear_solver"});
+                 "linear_setup_max_age_steps", "linear_solver", "delta_gamma_max_setup"});
   IntegratorSettings& s = c.solver;
   s.kind = parse_integrator_kind(n.one_of("integrator", {"bdf", "adams", "rk4", "euler"}, "bdf"));
   s.rtol = n.in_range("rtol", 1e-14, 1e-2, s.rtol);
@@ -278,6 +278,7 @@ void parse_solver(const ConfigNode& n, SimConfig& c) {
     throw ConfigError(n.path() + "/linear_setup_max_age_steps",
                       "expected 0 (CVODE's default, 20) or a positive integer");
   }
+  s.delta_gamma_max_setup = n.in_range("delta_gamma_max_setup", 0.0, 100.0, 0.0);
   c.quaternion_norm_gain_1_s = n.in_range("quaternion_norm_gain_1_s", 0.0, 100.0, 1.0);
   if (const auto tol = n.optional_child("absolute_tolerance")) {
     // Keys: state block names, or a prefix with '*' (the mission checks

@@ -1,5 +1,6 @@
 #include "solvers/cvode_integrator.h"
 #include "solvers/eigen_dense_linear_solver.h"
+#include "solvers/eigen_dense_matrix_ops.h"
 
 #include <algorithm>
 #include <cmath>
@@ -203,6 +204,7 @@ class CvodeRun {
     const bool bdf = settings_.kind == IntegratorKind::kBdf;
     if (bdf) {
       matrix_ = make_dense_matrix(n, ctx);
+      use_eigen_dense_matrix_ops(matrix_.get());  // bit for bit SUNDIALS' copy and scaleaddi, vectorised
       if (settings_.linear_solver == LinearSolverKind::kEigenLu) {
         SUNLinearSolver ls = make_eigen_dense_linear_solver(static_cast<sunindextype>(n), ctx);
         if (ls == nullptr) throw std::runtime_error("CvodeIntegrator: make_eigen_dense_linear_solver failed");
@@ -231,6 +233,9 @@ class CvodeRun {
                   "CVodeSetLinearSolver");
       if (settings_.jacobian_max_age_steps > 0) {
         check_setup(CVodeSetJacEvalFrequency(mem, settings_.jacobian_max_age_steps), "CVodeSetJacEvalFrequency");
+      }
+      if (settings_.delta_gamma_max_setup > 0.0) {
+        check_setup(CVodeSetDeltaGammaMaxLSetup(mem, settings_.delta_gamma_max_setup), "CVodeSetDeltaGammaMaxLSetup");
       }
       if (settings_.linear_setup_max_age_steps > 0) {
         check_setup(CVodeSetLSetupFrequency(mem, settings_.linear_setup_max_age_steps), "CVodeSetLSetupFrequency");
@@ -277,6 +282,7 @@ class CvodeRun {
       // Finite-difference Jacobian columns cost one f evaluation each.
       if (CVodeGetNumLinRhsEvals(mem, &value) == CV_SUCCESS) s.rhs_evaluations += value;
       if (CVodeGetNumJacEvals(mem, &value) == CV_SUCCESS) s.jacobian_evaluations += value;
+      if (CVodeGetNumLinSolvSetups(mem, &value) == CV_SUCCESS) s.linear_setups += value;
     }
   }
 

@@ -49,6 +49,11 @@ struct IntegratorSettings {
   long jacobian_max_age_steps = 0;
   LinearSolverKind linear_solver = LinearSolverKind::kEigenLu;
   long linear_setup_max_age_steps = 0;
+  /// BDF: the relative change of gamma = h l_0 (the step's factor in
+  /// I - gamma J) beyond which CVODE refactorises (CVodeSetDeltaGammaMaxLSetup;
+  /// 0 = CVODE's default, 0.3). Larger keeps an older factorisation over
+  /// step-size changes; Newton then converges more slowly.
+  double delta_gamma_max_setup = 0.0;
   /// Root location tolerance for fixed-step integrators [s]; CVODE locates
   /// roots to its own precision (about 100 * unit roundoff * (|t| + |h|)).
   double event_time_tolerance = 1e-12;
@@ -59,6 +64,7 @@ struct SolverStats {
   long steps = 0;
   long rhs_evaluations = 0;       ///< including those for finite-difference Jacobians
   long jacobian_evaluations = 0;
+  long linear_setups = 0;         ///< factorisations of I - gamma J (BDF)
   long error_test_failures = 0;
   long nonlinear_iterations = 0;
   long nonlinear_convergence_failures = 0;

@@ -1,0 +1,149 @@
+// Validates Table's located lookups (Table::locate, at / right_slope /
+// central_slope from AxisLocations): they are a faster route to the same
+// numbers, so the truth is the plain lookup itself, bit for bit (the located
+// path must do the same floating-point operations in the same order).
+//
+// Random tables of 1 to 4 axes (some with one breakpoint, edge policies
+// clamp, extrapolate and error, linear and cubic axes), queried inside cells,
+// exactly at breakpoints (where one-sided slopes differ), at and beyond the
+// ends, and with NaN. No tolerance: the comparisons are exact (NaN == NaN).
+
+#include <doctest/doctest.h>
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include "model/table.h"
+
+namespace rlvsim {
+namespace {
+
+bool same_bits(double a, double b) {
+  if (std::isnan(a) && std::isnan(b)) return true;
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+struct RandomTable {
+  Table table;
+  std::vector<std::vector<double>> breakpoints;
+};
+
+RandomTable random_table(std::mt19937_64& rng, std::size_t dims, bool allow_cubic) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<TableAxis> axes;
+  std::vector<std::vector<double>> bps;
+  std::size_t count = 1;
+  for (std::size_t d = 0; d < dims; ++d) {
+    const std::size_t n = u(rng) < 0.15 ? 1 : 2 + static_cast<std::size_t>(u(rng) * 6.0);
+    std::vector<double> b;
+    double x = -2.0 + 2.0 * u(rng);
+    for (std::size_t i = 0; i < n; ++i) {
+      b.push_back(x);
+      x += 0.1 + u(rng);
+    }
+    EdgePolicy edge = EdgePolicy::kClamp;
+    if (n > 1) edge = u(rng) < 0.5 ? EdgePolicy::kClamp : EdgePolicy::kExtrapolate;
+    const TableInterpolation interp =
+        allow_cubic && n >= 3 && u(rng) < 0.5 ? TableInterpolation::kCubic : TableInterpolation::kLinear;
+    axes.push_back(TableAxis{"x" + std::to_string(d), b, edge, interp});
+    bps.push_back(b);
+    count *= n;
+  }
+  std::vector<double> values(count);
+  for (double& v : values) v = -3.0 + 6.0 * u(rng);
+  return {Table("random", axes, values), bps};
+}
+
+/// A query on one axis: inside a cell, at a breakpoint, or beyond an end.
+double random_coordinate(std::mt19937_64& rng, const std::vector<double>& b) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double r = u(rng);
+  if (r < 0.3) return b[static_cast<std::size_t>(u(rng) * static_cast<double>(b.size()))];
+  if (r < 0.4) return b.front() - 0.5 * u(rng);
+  if (r < 0.5) return b.back() + 0.5 * u(rng);
+  return b.front() + (b.back() - b.front()) * u(rng);
+}
+
+void check_same(const Table& t, const std::vector<double>& x) {
+  std::vector<AxisLocation> where;
+  for (std::size_t d = 0; d < x.size(); ++d) where.push_back(t.locate(d, x[d]));
+  const double plain = t(x), located = t.at(where);
+  INFO("plain " << plain << " located " << located);
+  CHECK(same_bits(plain, located));
+  for (std::size_t axis = 0; axis < x.size(); ++axis) {
+    const double r = t.right_slope(x, axis), rl = t.right_slope(where, axis);
+    const double c = t.central_slope(x, axis), cl = t.central_slope(where, axis);
+    INFO("axis " << axis << ": right " << r << " vs " << rl << ", central " << c << " vs " << cl);
+    CHECK(same_bits(r, rl));
+    CHECK(same_bits(c, cl));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("located lookups and slopes equal the plain ones bit for bit on random linear tables") {
+  std::mt19937_64 rng(20261213);
+  for (std::size_t dims = 1; dims <= 4; ++dims) {
+    for (int k = 0; k < 60; ++k) {
+      const RandomTable r = random_table(rng, dims, false);
+      for (int q = 0; q < 40; ++q) {
+        std::vector<double> x;
+        for (const auto& b : r.breakpoints) x.push_back(random_coordinate(rng, b));
+        check_same(r.table, x);
+      }
+    }
+  }
+}
+
+TEST_CASE("with a cubic axis the located lookup is the full lookup, with the same numbers") {
+  std::mt19937_64 rng(7);
+  for (std::size_t dims = 1; dims <= 3; ++dims) {
+    for (int k = 0; k < 30; ++k) {
+      const RandomTable r = random_table(rng, dims, true);
+      for (int q = 0; q < 20; ++q) {
+        std::vector<double> x;
+        for (const auto& b : r.breakpoints) x.push_back(random_coordinate(rng, b));
+        check_same(r.table, x);
+      }
+    }
+  }
+}
+
+TEST_CASE("a NaN query is NaN through a location; under edge policy error locate throws as a lookup does") {
+  const Table t("t", {TableAxis{"a", {0.0, 1.0, 2.0}, EdgePolicy::kClamp}, TableAxis{"b", {0.0, 1.0}, EdgePolicy::kError}},
+                {0.0, 1.0, 2.0, 3.0, 4.0, 5.0});
+  const std::array<AxisLocation, 2> where{t.locate(0, std::nan("")), t.locate(1, 0.5)};
+  CHECK(std::isnan(t.at(where)));
+  CHECK(std::isnan(t.right_slope(where, 0)));
+  CHECK_THROWS_AS(t.locate(1, 1.5), std::out_of_range);
+  CHECK_THROWS_AS(t.locate(2, 0.0), std::invalid_argument);
+  const std::array<AxisLocation, 1> too_few{t.locate(0, 0.5)};
+  CHECK_THROWS_AS(t.at(too_few), std::invalid_argument);
+  CHECK_THROWS_AS(t.central_slope(where, 2), std::invalid_argument);
+}
+
+TEST_CASE("a location on one table serves another with the same axis, and same_axis tells which") {
+  const TableAxis mach{"mach", {0.5, 1.0, 2.0, 4.0}};
+  const TableAxis alpha{"alpha_rad", {0.0, 0.2, 0.4}};
+  const TableAxis other_alpha{"alpha_rad", {0.0, 0.25, 0.4}};
+  std::vector<double> v1(12), v2(12);
+  for (std::size_t i = 0; i < 12; ++i) {
+    v1[i] = 0.1 * static_cast<double>(i * i);
+    v2[i] = std::sin(static_cast<double>(i));
+  }
+  const Table a("CL", {mach, alpha}, v1), b("CD", {mach, alpha}, v2), c("Cm", {mach, other_alpha}, v2);
+  CHECK(a.same_axis(0, b, 0));
+  CHECK(a.same_axis(1, b, 1));
+  CHECK(a.same_axis(0, c, 0));
+  CHECK_FALSE(a.same_axis(1, c, 1));  // other breakpoints
+  CHECK_FALSE(a.same_axis(0, b, 1));  // other name
+  CHECK_FALSE(a.same_axis(2, b, 0));  // no such axis
+  const std::array<AxisLocation, 2> where{a.locate(0, 1.7), a.locate(1, 0.31)};
+  CHECK(same_bits(b.at(where), b.at(1.7, 0.31)));
+}
+
+}  // namespace rlvsim
