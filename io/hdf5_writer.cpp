@@ -111,9 +111,25 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, std::vector<SignalSp
   silence_hdf5_error_printing();
   check_parent_folder(path_);
 
-  // Default file access: earliest format bounds on purpose (crash robustness)
-  // and HDF5's default file locking (see the header).
-  file_ = FileHandle(H5Fcreate(path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+  // Earliest format bounds on purpose (crash robustness) and HDF5's default
+  // file locking (see the header). Metadata cache evictions off: metadata
+  // reaches the disk only at a flush, so a killed process leaves the file as
+  // of its last flush (with evictions on, HDF5 may write a dataset's new
+  // extent before its rows, and a file killed mid-block then reads zeros).
+  PropertyListHandle fapl(H5Pcreate(H5P_FILE_ACCESS));
+  H5AC_cache_config_t cache{};
+  cache.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+  if (!fapl.valid() || H5Pget_mdc_config(fapl.get(), &cache) < 0) {
+    throw std::runtime_error("cannot create HDF5 file '" + path_ + "': file access properties: " + hdf5_error_reason());
+  }
+  cache.evictions_enabled = false;
+  cache.incr_mode = H5C_incr__off;
+  cache.flash_incr_mode = H5C_flash_incr__off;
+  cache.decr_mode = H5C_decr__off;
+  if (H5Pset_mdc_config(fapl.get(), &cache) < 0) {
+    throw std::runtime_error("cannot create HDF5 file '" + path_ + "': metadata cache settings: " + hdf5_error_reason());
+  }
+  file_ = FileHandle(H5Fcreate(path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()));
   if (!file_.valid()) {
     const std::string reason = hdf5_error_reason();
     throw std::runtime_error("cannot create HDF5 file '" + path_ + "'" + (reason.empty() ? "" : ": " + reason) +

@@ -450,6 +450,61 @@ double Table::blend_located(std::span<const AxisLocation> where, std::size_t fac
   }
 }
 
+template <std::size_t D>
+void Table::blend_cells(std::size_t base, const double* t, std::span<const Table* const> tables, double* out) const {
+  // The corner offsets of blend_cell, once for every table.
+  constexpr std::size_t kCorners = std::size_t{1} << D;
+  std::array<std::size_t, kCorners> offset{};
+  for (std::size_t k = 0; k < kCorners; ++k) {
+    std::size_t o = base;
+    for (std::size_t d = 0; d < D; ++d) {
+      if ((k >> (D - 1 - d)) & 1U) o += corner_step_[d];
+    }
+    offset[k] = o;
+  }
+  for (std::size_t m = 0; m < tables.size(); ++m) {
+    const double* v = tables[m]->values_.data();
+    std::array<double, kCorners> corner{};
+    for (std::size_t k = 0; k < kCorners; ++k) corner[k] = v[offset[k]];
+    for (std::size_t d = D; d-- > 0;) {
+      const std::size_t half = std::size_t{1} << d;
+      const double td = t[d];
+      for (std::size_t j = 0; j < half; ++j) corner[j] = blend(corner[2 * j], corner[2 * j + 1], td);
+    }
+    out[m] = corner[0];
+  }
+}
+
+void Table::at_same_axes(std::span<const Table* const> tables, std::span<const AxisLocation> where,
+                         std::span<double> out) {
+  if (tables.empty()) return;
+  if (out.size() != tables.size()) throw std::invalid_argument("Table::at_same_axes: one output per table expected");
+  const Table& first = *tables[0];
+  bool together = first.all_linear_ && where.size() == first.axes_.size();
+  for (const Table* t : tables) {
+    together = together && t->all_linear_ && t->axes_.size() == first.axes_.size() && t->stride_ == first.stride_ &&
+               t->corner_step_ == first.corner_step_ && t->values_.size() == first.values_.size();
+  }
+  bool nan = false;
+  for (const AxisLocation& w : where) nan = nan || w.nan;
+  if (!together || nan || where.empty()) {
+    for (std::size_t k = 0; k < tables.size(); ++k) out[k] = tables[k]->at(where);
+    return;
+  }
+  std::array<double, kMaxDimensions> t{};
+  std::size_t base = 0;
+  for (std::size_t d = 0; d < where.size(); ++d) {
+    base += where[d].cell * first.stride_[d];
+    t[d] = where[d].t;
+  }
+  switch (where.size()) {
+    case 1: first.blend_cells<1>(base, t.data(), tables, out.data()); break;
+    case 2: first.blend_cells<2>(base, t.data(), tables, out.data()); break;
+    case 3: first.blend_cells<3>(base, t.data(), tables, out.data()); break;
+    default: first.blend_cells<4>(base, t.data(), tables, out.data()); break;
+  }
+}
+
 double Table::at(std::span<const AxisLocation> where) const {
   check_located(where, kMaxDimensions);
   if (!all_linear_) {

@@ -164,6 +164,13 @@ class Table {
   double at(std::span<const AxisLocation> where) const;
   double right_slope(std::span<const AxisLocation> where, std::size_t axis) const;
   double central_slope(std::span<const AxisLocation> where, std::size_t axis) const;
+  /// Several tables with the same axes (same_axis on every axis, as the
+  /// coefficients of one data file) at one located point: out[k] =
+  /// tables[k]->at(where), bit for bit, with the cell's corner offsets found
+  /// once. Tables whose axes differ from tables[0]'s in size, or that have a
+  /// cubic axis, are looked up one by one.
+  static void at_same_axes(std::span<const Table* const> tables, std::span<const AxisLocation> where,
+                           std::span<double> out);
   /// Whether axis d of this table and axis other_d of `other` are the same
   /// (name, breakpoints, edge policy, interpolation), so a location on one
   /// serves the other.
@@ -185,6 +192,9 @@ class Table {
   /// and local coordinates t (every axis linear).
   template <std::size_t D>
   double blend_cell(std::size_t base, const double* t) const;
+  /// blend_cell on several tables of this table's shape.
+  template <std::size_t D>
+  void blend_cells(std::size_t base, const double* t, std::span<const Table* const> tables, double* out) const;
   /// blend_cell at located coordinates, axis `face` (if < D) at t = face_t instead.
   double blend_located(std::span<const AxisLocation> where, std::size_t face, double face_t) const;
   /// Slope along a linear axis from located coordinates (right = true: from the right).

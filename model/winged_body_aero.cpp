@@ -203,13 +203,29 @@ double WingedBodyAero::lookup_one(Group g, std::size_t c, MachAlpha& ma, double 
 
 std::array<double, 3> WingedBodyAero::lookup_group(Group g, MachAlpha& ma, double x2) const {
   const auto tables = group_tables(g);
-  // The deflection (or beta) located once, on the first table, for the tables that share its axes.
-  std::optional<AxisLocation> third;
-  if (plan_.located[g][0] && tables[0]->dimensions() == 3) third = tables[0]->locate(2, x2);
   std::array<double, 3> out{0.0, 0.0, 0.0};
+  // The tables with the first one's axes: one location, one corner search.
+  std::array<const Table*, 3> together{};
+  std::array<std::size_t, 3> slot{};
+  std::size_t n = 0;
   for (std::size_t c = 0; c < 3; ++c) {
-    if (tables[c] != nullptr) out[c] = lookup_one(g, c, ma, x2, third ? &*third : nullptr);
+    if (tables[c] == nullptr) continue;
+    if (plan_.located[g][c]) {
+      together[n] = tables[c];
+      slot[n++] = c;
+    } else {
+      out[c] = lookup(*tables[c], ma.mach, ma.alpha_rad, x2);
+    }
   }
+  if (n == 0) return out;
+  const std::array<AxisLocation, 2>& m_a = mach_alpha(ma, g);
+  const std::size_t dims = tables[0]->dimensions();
+  std::array<AxisLocation, 3> where{m_a[0], m_a[1], AxisLocation{}};
+  if (dims == 3) where[2] = tables[0]->locate(2, x2);
+  std::array<double, 3> values{};
+  Table::at_same_axes(std::span<const Table* const>(together.data(), n),
+                      std::span<const AxisLocation>(where.data(), dims), std::span<double>(values.data(), n));
+  for (std::size_t k = 0; k < n; ++k) out[slot[k]] = values[k];
   return out;
 }
 

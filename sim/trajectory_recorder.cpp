@@ -4,7 +4,7 @@ namespace rlvsim {
 
 TrajectoryRecorder::TrajectoryRecorder(const RecordableSystem& system, TrajectoryWriter& writer,
                                        double flush_interval_s)
-    : system_(system), writer_(writer), flush_interval_s_(flush_interval_s) {
+    : system_(system), writer_(writer), flush_interval_s_(flush_interval_s), last_flush_(std::chrono::steady_clock::now()) {
   std::size_t width = 0;
   for (const auto& spec : system.signal_specs()) width += spec.columns;
   row_.resize(width);
@@ -21,9 +21,10 @@ void TrajectoryRecorder::on_output(double t, std::span<const double> y) {
   try {
     writer_.append_row(row_);
     last_t_ = t;
-    if (t - last_flush_t_ >= flush_interval_s_) {
+    const auto now = std::chrono::steady_clock::now();
+    if (writer_.rows_written() == 1 || std::chrono::duration<double>(now - last_flush_).count() >= flush_interval_s_) {
       writer_.flush();
-      last_flush_t_ = t;
+      last_flush_ = now;
     }
   } catch (const std::runtime_error& e) {
     throw OutputError(e.what());
@@ -38,7 +39,7 @@ void TrajectoryRecorder::on_event(const std::string& name, double t, std::span<c
     writer_.append_event(name, t, y);
     ++events_;
     writer_.flush();
-    last_flush_t_ = t;
+    last_flush_ = std::chrono::steady_clock::now();
   } catch (const std::runtime_error& e) {
     throw OutputError(e.what());
   }

@@ -10,11 +10,17 @@
 // at the time of the last row written is dropped, so the final row of a run
 // stopped by an event (or interrupted right after one) is the event's row,
 // the state at the event before its handler ran.
-// The recorder flushes the file at every event and at least every
-// flush_interval_s of simulated time, so a killed run keeps what it computed.
+// The recorder flushes the file at every event and when flush_interval_s of
+// wall-clock time have passed since the last flush (checked at every row), so
+// a killed run keeps what it computed up to about a second before; the writer
+// also flushes every full block (io/hdf5_writer.h). A wall-clock interval
+// rather than one of simulated time: at 100 Hz output a flush every 10 s of
+// flight cost 106 H5Fflush calls and partial-block writes a mission, 10 % of
+// the instructions of the whole job (callgrind, README Performance).
 // A failed write (disk full, file system gone) throws OutputError at once,
 // which ends the run (the integrators let a sink's exception through).
 
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -35,7 +41,8 @@ class OutputError : public std::runtime_error {
 
 class TrajectoryRecorder : public OutputSink {
  public:
-  TrajectoryRecorder(const RecordableSystem& system, TrajectoryWriter& writer, double flush_interval_s = 10.0);
+  /// flush_interval_s [s] of wall-clock time (file comment).
+  TrajectoryRecorder(const RecordableSystem& system, TrajectoryWriter& writer, double flush_interval_s = 1.0);
 
   void on_output(double t, std::span<const double> y) override;
   void on_event(const std::string& name, double t, std::span<const double> y) override;
@@ -48,7 +55,7 @@ class TrajectoryRecorder : public OutputSink {
   const RecordableSystem& system_;
   TrajectoryWriter& writer_;
   double flush_interval_s_;
-  double last_flush_t_ = -1e300;
+  std::chrono::steady_clock::time_point last_flush_;
   double last_t_ = 0.0;
   std::size_t events_ = 0;
   std::vector<double> row_;

@@ -146,4 +146,38 @@ TEST_CASE("a location on one table serves another with the same axis, and same_a
   CHECK(same_bits(b.at(where), b.at(1.7, 0.31)));
 }
 
+TEST_CASE("at_same_axes gives each table's located value bit for bit, and looks up unlike tables one by one") {
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t dims = 1; dims <= 4; ++dims) {
+    for (int k = 0; k < 30; ++k) {
+      const RandomTable r = random_table(rng, dims, false);
+      std::vector<double> other(r.table.values().size());
+      for (double& v : other) v = u(rng);
+      const Table twin("twin", r.table.axes(), other);
+      std::vector<TableAxis> cubic_axes = r.table.axes();
+      for (TableAxis& a : cubic_axes) {
+        if (a.breakpoints.size() >= 3) a.interpolation = TableInterpolation::kCubic;
+      }
+      const Table cubic_twin("cubic twin", cubic_axes, other);
+      for (int q = 0; q < 20; ++q) {
+        std::vector<double> x;
+        for (const auto& b : r.breakpoints) x.push_back(random_coordinate(rng, b));
+        std::vector<AxisLocation> where;
+        for (std::size_t d = 0; d < x.size(); ++d) where.push_back(r.table.locate(d, x[d]));
+        const std::array<const Table*, 2> pair{&r.table, &twin};
+        std::array<double, 2> out{};
+        Table::at_same_axes(pair, where, out);
+        CHECK(same_bits(out[0], r.table(x)));
+        CHECK(same_bits(out[1], twin(x)));
+        // A table with a cubic axis in the list: looked up by itself, as its own lookup.
+        const std::array<const Table*, 2> mixed{&r.table, &cubic_twin};
+        Table::at_same_axes(mixed, where, out);
+        CHECK(same_bits(out[0], r.table(x)));
+        CHECK(same_bits(out[1], cubic_twin(x)));
+      }
+    }
+  }
+}
+
 }  // namespace rlvsim

@@ -2,7 +2,8 @@
 // Truth: issue 7 ("Reliability"), parts 2 and 3:
 //  - a run killed with SIGKILL leaves a file that TrajectoryReader and h5py
 //    open, with status "incomplete" and every row up to its last flush (the
-//    recorder flushes every 10 s of simulated time and at every event);
+//    recorder flushes every second of wall time and at every event, the
+//    writer every full block);
 //  - SIGINT ends the run between two steps: exit code 130, status
 //    "interrupted", rows complete up to the interruption time;
 //  - solver failures (too much work, corrector convergence failure, a model
@@ -149,7 +150,9 @@ TEST_CASE("a run killed with SIGKILL leaves a readable file with every flushed r
   const std::filesystem::path out = rlvsim::test::temp_dir() / "killed.h5";
   std::filesystem::remove(out);
   const std::string log = (rlvsim::test::temp_dir() / "killed.log").string();
-  const pid_t pid = spawn({RLVSIM_BINARY, "run", kWbrvDir + "/mission_calm.json", "-o", out.string()}, log);
+  // 100 Hz output: the run lasts seconds, long enough to be signalled mid-flight
+  // however fast the integration gets (at 10 Hz it ends in under a second).
+  const pid_t pid = spawn({RLVSIM_BINARY, "run", kWbrvDir + "/mission_calm.json", "-o", out.string(), "--output-rate", "100"}, log);
   wait_for_growth(out, pid, std::chrono::milliseconds(300));
   REQUIRE(kill(pid, SIGKILL) == 0);
   int status = 0;
@@ -172,7 +175,9 @@ TEST_CASE("SIGINT ends the run cleanly: exit code 130, rows complete up to then,
   const std::filesystem::path out = rlvsim::test::temp_dir() / "interrupted.h5";
   std::filesystem::remove(out);
   const std::string log = (rlvsim::test::temp_dir() / "interrupted.log").string();
-  const pid_t pid = spawn({RLVSIM_BINARY, "run", kWbrvDir + "/mission_calm.json", "-o", out.string()}, log);
+  // 100 Hz output: the run lasts seconds, long enough to be signalled mid-flight
+  // however fast the integration gets (at 10 Hz it ends in under a second).
+  const pid_t pid = spawn({RLVSIM_BINARY, "run", kWbrvDir + "/mission_calm.json", "-o", out.string(), "--output-rate", "100"}, log);
   wait_for_growth(out, pid, std::chrono::milliseconds(300));
   REQUIRE(kill(pid, SIGINT) == 0);
   int status = 0;
@@ -188,10 +193,10 @@ TEST_CASE("SIGINT ends the run cleanly: exit code 130, rows complete up to then,
   const std::vector<double> time = reader.read("time");
   CHECK(reader.root_attribute_double("interrupted_at_s") == time.back());
   CHECK(reader.root_attribute_long("solver_steps").value_or(0) > 0);
-  // Every grid row up to the interruption is there (0.1 s output grid).
+  // Every grid row up to the interruption is there (0.01 s output grid).
   std::size_t grid_rows = 0;
-  for (double t : time) grid_rows += std::abs(t * 10.0 - std::round(t * 10.0)) < 1e-6 ? 1 : 0;
-  CHECK(grid_rows == static_cast<std::size_t>(std::floor(time.back() * 10.0 + 1e-6)) + 1);
+  for (double t : time) grid_rows += std::abs(t * 100.0 - std::round(t * 100.0)) < 1e-6 ? 1 : 0;
+  CHECK(grid_rows == static_cast<std::size_t>(std::floor(time.back() * 100.0 + 1e-6)) + 1);
   check_with_h5py(out.string(), reader.rows(), "interrupted");
 }
 
