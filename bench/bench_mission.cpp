@@ -29,8 +29,10 @@
 //     right-hand side is called 2000 times at that (t, y) and mode; the mean
 //     over the samples [ns per call], 6-DOF and point mass;
 //   - output cost: the whole job as `rlvsim run` does it (config parse,
-//     models, integration, 100 Hz HDF5 output to a temporary file) against
-//     the same job's parse + models + integration into the null sink.
+//     models, integration, 100 Hz HDF5 output to a temporary file, the rows
+//     on the output thread; and again with the rows on the integrating
+//     thread) against the same job's parse + models + integration into the
+//     null sink.
 //
 // --quick: one run per setting, no RK4 1 ms / Euler, which take minutes.
 // --only NAME: the settings whose label contains NAME (repeatable; "rhs",
@@ -413,30 +415,35 @@ int main(int argc, char** argv) {
     // The whole job as `rlvsim run` does it, at 100 Hz output, against parse +
     // models + integration into the null sink.
     const std::string h5 = (std::filesystem::temp_directory_path() / "bench_mission_output.h5").string();
-    std::vector<double> job_walls, null_walls;
+    std::vector<double> job_walls, one_thread_walls, null_walls;
     for (int i = 0; i < std::max(repeat, 1); ++i) {
-      rlvsim::JobOptions opt;
-      opt.output_path = h5;
-      opt.overrides.output_rate_hz = 100.0;
-      std::ostringstream log;
-      const auto t0 = Clock::now();
-      nlohmann::json job_config = rlvsim::default_job_config();
-      job_config["solver"].merge_patch(solver_patch);
-      const rlvsim::JobResult r = rlvsim::run_job(job_config, rlvsim::default_job_data_directory(), opt, log);
-      job_walls.push_back(seconds_since(t0));
-      if (r.exit_code != 0) throw std::runtime_error("job failed: " + log.str());
+      for (bool output_thread : {true, false}) {
+        rlvsim::JobOptions opt;
+        opt.output_path = h5;
+        opt.overrides.output_rate_hz = 100.0;
+        opt.output_thread = output_thread;
+        std::ostringstream log;
+        const auto t0 = Clock::now();
+        nlohmann::json job_config = rlvsim::default_job_config();
+        job_config["solver"].merge_patch(solver_patch);
+        const rlvsim::JobResult r = rlvsim::run_job(job_config, rlvsim::default_job_data_directory(), opt, log);
+        (output_thread ? job_walls : one_thread_walls).push_back(seconds_since(t0));
+        if (r.exit_code != 0) throw std::runtime_error("job failed: " + log.str());
+      }
       const auto t1 = Clock::now();
       const rlvsim::SimConfig c = mission_config(false, solver_patch);
       run_once(c);
       null_walls.push_back(seconds_since(t1));
     }
     std::filesystem::remove(h5);
-    const double job = median(job_walls), null = median(null_walls);
-    std::printf("\nwhole job, default settings: %.3f s with 100 Hz HDF5 output, %.3f s without (parse + models + "
-                "integration): output adds %.3f s = %.1f %%\n",
-                job, null, job - null, 100.0 * (job - null) / null);
+    const double job = median(job_walls), one = median(one_thread_walls), null = median(null_walls);
+    std::printf("\nwhole job, default settings: %.3f s with 100 Hz HDF5 output (rows on the output thread), %.3f s "
+                "without output (parse + models + integration): output adds %.3f s = %.1f %%\n"
+                "  rows on the integrating thread: %.3f s, output adds %.3f s = %.1f %%\n",
+                job, null, job - null, 100.0 * (job - null) / null, one, one - null, 100.0 * (one - null) / null);
     out["output"] = {{"job_100hz_wall_s", job}, {"job_without_output_wall_s", null},
-                     {"added_fraction", (job - null) / null}};
+                     {"added_fraction", (job - null) / null}, {"job_100hz_one_thread_wall_s", one},
+                     {"added_fraction_one_thread", (one - null) / null}};
   }
   if (!json_path.empty()) std::ofstream(json_path) << out.dump(2) << '\n';
   return 0;

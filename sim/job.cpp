@@ -211,7 +211,7 @@ JobResult run_job(const nlohmann::json& config_in, const std::string& base_direc
 
   std::unique_ptr<TrajectoryRecorder> recorder;
   try {
-    recorder = std::make_unique<TrajectoryRecorder>(*system, *writer);
+    recorder = std::make_unique<TrajectoryRecorder>(*system, *writer, 1.0, options.output_thread);
   } catch (const std::exception& e) {
     log << "output error: " << e.what() << '\n';
     result.exit_code = 1;
@@ -224,13 +224,21 @@ JobResult run_job(const nlohmann::json& config_in, const std::string& base_direc
   try {
     auto integrator = make_integrator(config.solver);
     result.run = integrator->integrate(*system, 0.0, y, config.stop.time_s, sink);
+    recorder->finish();  // the rows still queued for the output thread
   } catch (const OutputError& e) {
+    recorder->finish();  // nothing more is written after a failure: joins the output thread
     output_failed = true;
     result.run.success = false;
     result.run.message = fmt::format("output error at t = {} s: {}", recorder->last_time(), e.what());
   } catch (const std::exception& e) {
     result.run.success = false;
     result.run.message = std::string("t = ") + std::to_string(recorder->last_time()) + " s: " + e.what();
+    try {
+      recorder->finish();  // the rows up to the failure
+    } catch (const OutputError& output) {
+      output_failed = true;
+      result.run.message += "; output error: " + std::string(output.what());
+    }
   }
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

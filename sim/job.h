@@ -53,6 +53,9 @@ struct JobOptions {
   bool show_progress = false;  ///< progress line on stderr (set when stdout is a terminal)
   /// Signal number that asks the run to stop (0 = go on); polled between steps.
   const std::atomic<int>* interrupt_signal = nullptr;
+  /// Evaluate and write the output rows on a second thread when the system
+  /// allows it (sim/trajectory_recorder.h); false: on the integrating thread.
+  bool output_thread = true;
 };
 
 struct JobResult {

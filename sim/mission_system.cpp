@@ -445,6 +445,10 @@ std::vector<double> MissionSystem::initial_state() const {
 }
 
 
+std::unique_ptr<const RecordableSystem> MissionSystem::snapshot() const {
+  return std::make_unique<MissionSystem>(*this);
+}
+
 std::vector<SignalSpec> MissionSystem::signal_specs() const {
   std::vector<SignalSpec> specs = specs_of(signal_defs_);
   for (std::size_t k = 0; k < actuators_.size(); ++k) {

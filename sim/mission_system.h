@@ -87,6 +87,9 @@ class MissionSystem : public RecordableSystem {
   std::vector<SignalSpec> signal_specs() const override;
   void signal_row(double t, std::span<const double> y, std::span<double> row) const override;
   std::vector<double> initial_state() const override;
+  /// A copy (mode included) that shares nothing mutable with this one; its
+  /// loads and output models refer to this system's, which never change.
+  std::unique_ptr<const RecordableSystem> snapshot() const override;
 
   /// Evaluates every signal, and the derivatives if ydot is not empty.
   RhsStatus evaluate(double t, std::span<const double> y, MissionSignals& s, std::span<double> ydot) const;

@@ -3,6 +3,7 @@
 // (sim/trajectory_recorder.h) and the job runner (sim/job.h) work with any
 // of them: the NESC 6-DOF system and the WBRV mission.
 
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -23,6 +24,12 @@ class RecordableSystem : public OdeSystem {
   virtual void signal_row(double t, std::span<const double> y, std::span<double> row) const = 0;
   /// Initial state of the run.
   virtual std::vector<double> initial_state() const = 0;
+  /// A copy of this system in its present discrete mode, for evaluating
+  /// signal_row() on another thread while this one integrates on
+  /// (sim/trajectory_recorder.h). It may share this system's immutable models,
+  /// so it must not outlive this system. nullptr (the default): rows are then
+  /// evaluated on the integrating thread.
+  virtual std::unique_ptr<const RecordableSystem> snapshot() const { return nullptr; }
 
   /// "<block>[k]" (or "<block>" for a scalar block) from the layout, for
   /// the integrators' failure messages.

@@ -1,9 +1,11 @@
 #include "sim/trajectory_recorder.h"
 
+#include <iostream>
+
 namespace rlvsim {
 
 TrajectoryRecorder::TrajectoryRecorder(const RecordableSystem& system, TrajectoryWriter& writer,
-                                       double flush_interval_s)
+                                       double flush_interval_s, bool threaded)
     : system_(system), writer_(writer), flush_interval_s_(flush_interval_s), last_flush_(std::chrono::steady_clock::now()) {
   std::size_t width = 0;
   for (const auto& spec : system.signal_specs()) width += spec.columns;
@@ -13,36 +15,174 @@ TrajectoryRecorder::TrajectoryRecorder(const RecordableSystem& system, Trajector
     for (std::size_t i = 0; i < b.size; ++i) units.push_back(b.units);
   }
   writer_.set_event_state_layout(system.layout().component_names(), units);
+  if (threaded) {
+    snapshot_ = system.snapshot();
+    if (snapshot_) {
+      threaded_ = true;
+      worker_ = std::thread([this] { work(); });
+    }
+  }
+}
+
+TrajectoryRecorder::~TrajectoryRecorder() {
+  try {
+    finish();
+  } catch (const std::exception& e) {
+    std::cerr << "rlvsim: output error: " << e.what() << '\n';
+  }
+}
+
+bool TrajectoryRecorder::flush_due() {
+  const auto now = std::chrono::steady_clock::now();
+  if (rows_ == 1 || std::chrono::duration<double>(now - last_flush_).count() >= flush_interval_s_) {
+    last_flush_ = now;
+    return true;
+  }
+  return false;
 }
 
 void TrajectoryRecorder::on_output(double t, std::span<const double> y) {
-  if (writer_.rows_written() > 0 && !(t > last_t_)) return;  // the row at t is written (file comment)
-  system_.signal_row(t, y, row_);
-  try {
-    writer_.append_row(row_);
-    last_t_ = t;
-    const auto now = std::chrono::steady_clock::now();
-    if (writer_.rows_written() == 1 || std::chrono::duration<double>(now - last_flush_).count() >= flush_interval_s_) {
-      writer_.flush();
-      last_flush_ = now;
+  rethrow_output_error();
+  if (rows_ > 0 && !(t > last_t_)) return;  // the row at t is written (file comment)
+  if (!threaded_) {
+    system_.signal_row(t, y, row_);
+    try {
+      writer_.append_row(row_);
+      last_t_ = t;
+      ++rows_;
+      if (flush_due()) writer_.flush();
+    } catch (const std::runtime_error& e) {
+      throw OutputError(e.what());
     }
-  } catch (const std::runtime_error& e) {
-    throw OutputError(e.what());
+    return;
   }
+  if (snapshot_stale_) {
+    // A handler may have changed the mode since the last event: rows from here
+    // on are evaluated in a copy of the system as it is now.
+    submit();
+    snapshot_ = system_.snapshot();
+    snapshot_stale_ = false;
+  }
+  add(ItemKind::kRow, t, y);
+  last_t_ = t;
+  ++rows_;
+  if (flush_due()) add(ItemKind::kFlush, t, {});
+  if (batch_.rows >= kBatchRows) submit();
 }
 
 void TrajectoryRecorder::on_event(const std::string& name, double t, std::span<const double> y) {
+  rethrow_output_error();
   // A trajectory row at every event (the state before the handler ran), so
   // that the event's altitude, Mach, ... are exact in /trajectory too.
-  if (writer_.rows_written() == 0 || t > last_t_) on_output(t, y);
-  try {
-    writer_.append_event(name, t, y);
-    ++events_;
-    writer_.flush();
-    last_flush_ = std::chrono::steady_clock::now();
-  } catch (const std::runtime_error& e) {
-    throw OutputError(e.what());
+  if (rows_ == 0 || t > last_t_) on_output(t, y);
+  if (!threaded_) {
+    try {
+      writer_.append_event(name, t, y);
+      ++events_;
+      writer_.flush();
+      last_flush_ = std::chrono::steady_clock::now();
+    } catch (const std::runtime_error& e) {
+      throw OutputError(e.what());
+    }
+    return;
   }
+  add(ItemKind::kEvent, t, y, name);
+  add(ItemKind::kFlush, t, {});
+  last_flush_ = std::chrono::steady_clock::now();
+  ++events_;
+  submit();
+  snapshot_stale_ = true;
+}
+
+void TrajectoryRecorder::add(ItemKind kind, double t, std::span<const double> y, const std::string& name) {
+  if (!batch_.system) batch_.system = snapshot_;
+  batch_.items.push_back(Item{kind, t, batch_.states.size(), name});
+  batch_.states.insert(batch_.states.end(), y.begin(), y.end());
+  if (kind == ItemKind::kRow) ++batch_.rows;
+}
+
+void TrajectoryRecorder::submit() {
+  if (batch_.items.empty()) return;
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    queue_changed_.wait(lock, [&] { return queue_.size() < kQueueBatches; });
+    queue_.push_back(std::move(batch_));
+  }
+  queue_changed_.notify_all();
+  batch_ = Batch{};
+}
+
+void TrajectoryRecorder::work() {
+  for (;;) {
+    Batch batch;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      queue_changed_.wait(lock, [&] { return !queue_.empty() || closing_; });
+      if (queue_.empty()) return;
+      batch = std::move(queue_.front());
+      queue_.pop_front();
+    }
+    queue_changed_.notify_all();  // room for the producer
+    if (failed_.load(std::memory_order_acquire)) continue;  // nothing more is written after a failure
+    try {
+      write(batch);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      error_ = std::current_exception();
+      failed_.store(true, std::memory_order_release);
+    }
+  }
+}
+
+void TrajectoryRecorder::write(const Batch& batch) {
+  const std::size_t n = system_.size();
+  for (const Item& item : batch.items) {
+    const std::span<const double> y(batch.states.data() + item.offset, item.kind == ItemKind::kFlush ? 0 : n);
+    switch (item.kind) {
+      case ItemKind::kRow:
+        batch.system->signal_row(item.t, y, row_);
+        writer_.append_row(row_);
+        break;
+      case ItemKind::kEvent:
+        writer_.append_event(item.name, item.t, y);
+        break;
+      case ItemKind::kFlush:
+        writer_.flush();
+        break;
+    }
+  }
+}
+
+void TrajectoryRecorder::rethrow_output_error() {
+  if (!threaded_ || !failed_.load(std::memory_order_acquire)) return;
+  std::exception_ptr error;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (error_reported_) return;
+    error_reported_ = true;
+    error = error_;
+  }
+  try {
+    std::rethrow_exception(error);
+  } catch (const std::exception& e) {
+    throw OutputError(e.what());
+  } catch (...) {
+    throw OutputError("unknown error on the output thread");
+  }
+}
+
+void TrajectoryRecorder::finish() {
+  if (finished_) return;
+  finished_ = true;
+  if (!threaded_) return;
+  submit();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closing_ = true;
+  }
+  queue_changed_.notify_all();
+  worker_.join();
+  rethrow_output_error();
 }
 
 }  // namespace rlvsim

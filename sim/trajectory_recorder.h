@@ -10,6 +10,25 @@
 // at the time of the last row written is dropped, so the final row of a run
 // stopped by an event (or interrupted right after one) is the event's row,
 // the state at the event before its handler ran.
+//
+// Output thread. When the system can give a snapshot of itself
+// (RecordableSystem::snapshot(): a copy in its present discrete mode), the
+// rows' signals are evaluated and written on a second thread while the
+// integration goes on: the integrating thread only copies (t, y) into a
+// queue. Evaluating a row is a whole model evaluation (about as costly as a
+// right-hand side; at 100 Hz the rows outnumber the steps four to one), so
+// this takes the output off the integration's critical path on a machine
+// with a free core. A snapshot is taken at the first row after every event
+// (the only place a handler can change the mode), so every row is evaluated
+// in the mode the integrator was in at its time; the rows and events reach
+// the file in the order they came. Results are the same numbers either way.
+// The queue holds at most kQueueBatches batches of kBatchRows rows: a
+// producer that gets ahead waits. Without a snapshot (the NESC and point-mass
+// systems) the rows are evaluated and written on the calling thread.
+// finish() must be called after the integration (it writes what is queued
+// and joins the thread) before the writer is used again; the destructor does
+// it otherwise, without throwing.
+//
 // The recorder flushes the file at every event and when flush_interval_s of
 // wall-clock time have passed since the last flush (checked at every row), so
 // a killed run keeps what it computed up to about a second before; the writer
@@ -17,14 +36,23 @@
 // rather than one of simulated time: at 100 Hz output a flush every 10 s of
 // flight cost 106 H5Fflush calls and partial-block writes a mission, 10 % of
 // the instructions of the whole job (callgrind, README Performance).
-// A failed write (disk full, file system gone) throws OutputError at once,
-// which ends the run (the integrators let a sink's exception through).
+// A failed write (disk full, file system gone) throws OutputError, which ends
+// the run (the integrators let a sink's exception through): at once on the
+// calling thread, or from the output thread at the next row or event, or from
+// finish(). After a failure nothing more is written, so the file stays as of
+// its last flush.
 
+#include <atomic>
 #include <chrono>
-#include <functional>
+#include <condition_variable>
+#include <cstddef>
+#include <deque>
+#include <exception>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "io/hdf5_writer.h"
@@ -41,24 +69,75 @@ class OutputError : public std::runtime_error {
 
 class TrajectoryRecorder : public OutputSink {
  public:
-  /// flush_interval_s [s] of wall-clock time (file comment).
-  TrajectoryRecorder(const RecordableSystem& system, TrajectoryWriter& writer, double flush_interval_s = 1.0);
+  static constexpr std::size_t kBatchRows = 256;    ///< [rows] handed to the output thread at once
+  static constexpr std::size_t kQueueBatches = 16;  ///< [batches] queued at most
+
+  /// flush_interval_s [s] of wall-clock time; threaded = false evaluates and
+  /// writes every row on the calling thread (file comment).
+  TrajectoryRecorder(const RecordableSystem& system, TrajectoryWriter& writer, double flush_interval_s = 1.0,
+                     bool threaded = true);
+  ~TrajectoryRecorder() override;
+  TrajectoryRecorder(const TrajectoryRecorder&) = delete;
+  TrajectoryRecorder& operator=(const TrajectoryRecorder&) = delete;
 
   void on_output(double t, std::span<const double> y) override;
   void on_event(const std::string& name, double t, std::span<const double> y) override;
 
+  /// Writes what is queued and ends the output thread; throws OutputError if
+  /// a write failed and that was not reported yet. Later calls do nothing.
+  void finish();
 
   std::size_t events_recorded() const { return events_; }
   double last_time() const { return last_t_; }
+  /// Whether rows are evaluated on the output thread.
+  bool threaded() const { return threaded_; }
 
  private:
+  enum class ItemKind { kRow, kEvent, kFlush };
+  struct Item {
+    ItemKind kind = ItemKind::kRow;
+    double t = 0.0;
+    std::size_t offset = 0;  ///< of the state in Batch::states
+    std::string name;        ///< event name
+  };
+  /// Rows and events in order, with the snapshot that evaluates the rows.
+  struct Batch {
+    std::shared_ptr<const RecordableSystem> system;
+    std::vector<Item> items;
+    std::vector<double> states;
+    std::size_t rows = 0;
+  };
+
+  void add(ItemKind kind, double t, std::span<const double> y, const std::string& name = {});
+  void submit();
+  void work();
+  void write(const Batch& batch);
+  void rethrow_output_error();
+  bool flush_due();
+
   const RecordableSystem& system_;
   TrajectoryWriter& writer_;
   double flush_interval_s_;
   std::chrono::steady_clock::time_point last_flush_;
   double last_t_ = 0.0;
+  std::size_t rows_ = 0;
   std::size_t events_ = 0;
-  std::vector<double> row_;
+  std::vector<double> row_;  ///< signal row (output thread, or calling thread when not threaded)
+
+  // Output thread.
+  std::shared_ptr<const RecordableSystem> snapshot_;  ///< the mode of the rows being added
+  bool snapshot_stale_ = false;                       ///< an event came: the next row takes a new snapshot
+  Batch batch_;                                       ///< being filled by the calling thread
+  std::mutex mutex_;
+  std::condition_variable queue_changed_;
+  std::deque<Batch> queue_;
+  bool closing_ = false;
+  std::exception_ptr error_;   ///< the output thread's failure (guarded by mutex_)
+  std::atomic<bool> failed_{false};  ///< error_ is set
+  bool error_reported_ = false;
+  bool finished_ = false;
+  bool threaded_ = false;
+  std::thread worker_;
 };
 
 }  // namespace rlvsim
