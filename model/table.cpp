@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -515,12 +516,28 @@ double Table::at(std::span<const AxisLocation> where) const {
   return blend_located(where, kMaxDimensions, 0.0);
 }
 
+std::optional<std::size_t> Table::slope_cell(std::size_t axis, double xa, bool right) const {
+  // The cell of a one-sided slope along a linear axis: from the right
+  // b_i <= xa < b_{i+1}, from the left b_i < xa <= b_{i+1}; beyond an end the
+  // end cell under kExtrapolate, no cell (slope 0) otherwise. NaN and kError
+  // are handled by the caller.
+  const std::vector<double>& b = axes_[axis].breakpoints;
+  const std::size_t nb = b.size();
+  const EdgePolicy edge = axes_[axis].edge;
+  if (right ? (xa >= b.back() || xa < b.front()) : (xa <= b.front() || xa > b.back())) {
+    if (edge != EdgePolicy::kExtrapolate) return std::nullopt;  // flat beyond a clamped end
+    return (right ? xa < b.front() : xa <= b.front()) ? 0 : nb - 2;
+  }
+  std::size_t i = cell_of(b.data(), nb, xa);
+  if (!right && xa == b[i] && i > 0) --i;
+  return i;
+}
+
 double Table::one_sided_slope_located(std::span<const AxisLocation> where, std::size_t axis, bool right) const {
   // one_sided_slope() for an all-linear table, with the other axes located:
   // the interpolant on the two faces of the slope's cell, b_i and b_{i+1},
   // is the blend at t = 0 and t = 1 of that cell (exact there).
   const std::vector<double>& b = axes_[axis].breakpoints;
-  const std::size_t nb = b.size();
   const double xa = where[axis].x;
   const EdgePolicy edge = axes_[axis].edge;
   if (std::isnan(xa)) {
@@ -528,24 +545,10 @@ double Table::one_sided_slope_located(std::span<const AxisLocation> where, std::
     return std::numeric_limits<double>::quiet_NaN();
   }
   if (edge == EdgePolicy::kError && !(xa >= b.front() && xa <= b.back())) throw_out_of_range(axis, xa);
-  if (nb == 1) return 0.0;
-  std::size_t i = 0;
-  if (right) {
-    if (xa >= b.back() || xa < b.front()) {
-      if (edge != EdgePolicy::kExtrapolate) return 0.0;
-      i = xa < b.front() ? 0 : nb - 2;
-    } else {
-      i = where[axis].cell;
-    }
-  } else {
-    if (xa <= b.front() || xa > b.back()) {
-      if (edge != EdgePolicy::kExtrapolate) return 0.0;
-      i = xa <= b.front() ? 0 : nb - 2;
-    } else {
-      i = where[axis].cell;
-      if (xa == b[i] && i > 0) --i;
-    }
-  }
+  if (b.size() == 1) return 0.0;
+  const std::optional<std::size_t> cell = slope_cell(axis, xa, right);
+  if (!cell) return 0.0;
+  const std::size_t i = *cell;
   std::array<AxisLocation, kMaxDimensions> face{};
   std::copy(where.begin(), where.end(), face.begin());
   face[axis].cell = i;
@@ -602,24 +605,9 @@ double Table::one_sided_slope(std::span<const double> x, std::size_t axis, bool 
   if (edge == EdgePolicy::kError && !(xa >= b.front() && xa <= b.back())) throw_out_of_range(axis, xa);
   if (nb == 1) return 0.0;
   if (axes_[axis].interpolation == TableInterpolation::kCubic && nb >= 3) return interpolate_weighted(x.data(), axis);
-  std::size_t i = 0;
-  if (right) {
-    if (xa >= b.back() || xa < b.front()) {
-      if (edge != EdgePolicy::kExtrapolate) return 0.0;  // flat beyond a clamped end
-      i = xa < b.front() ? 0 : nb - 2;
-    } else {
-      i = cell_of(b.data(), nb, xa);
-    }
-  } else {
-    if (xa <= b.front() || xa > b.back()) {
-      if (edge != EdgePolicy::kExtrapolate) return 0.0;
-      i = xa <= b.front() ? 0 : nb - 2;
-    } else {
-      // The cell b_i < xa <= b_{i+1}.
-      i = cell_of(b.data(), nb, xa);
-      if (xa == b[i] && i > 0) --i;
-    }
-  }
+  const std::optional<std::size_t> cell = slope_cell(axis, xa, right);
+  if (!cell) return 0.0;
+  const std::size_t i = *cell;
   // The interpolant at the two breakpoints of the cell (exact there), the other axes as given.
   std::array<double, kMaxDimensions> at{};
   std::copy(x.begin(), x.end(), at.begin());

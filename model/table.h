@@ -70,6 +70,7 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -197,6 +198,8 @@ class Table {
   void blend_cells(std::size_t base, const double* t, std::span<const Table* const> tables, double* out) const;
   /// blend_cell at located coordinates, axis `face` (if < D) at t = face_t instead.
   double blend_located(std::span<const AxisLocation> where, std::size_t face, double face_t) const;
+  /// The cell of a one-sided slope along a linear axis at xa; none: the slope is 0.
+  std::optional<std::size_t> slope_cell(std::size_t axis, double xa, bool right) const;
   /// Slope along a linear axis from located coordinates (right = true: from the right).
   double one_sided_slope_located(std::span<const AxisLocation> where, std::size_t axis, bool right) const;
   void check_located(std::span<const AxisLocation> where, std::size_t axis) const;
