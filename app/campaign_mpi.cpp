@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
+#include <list>
 #include <stdexcept>
 #include <thread>
 
@@ -26,6 +28,8 @@ bool launched_by_mpi_launcher() {
 namespace {
 constexpr int kTagRow = 1;
 constexpr int kTagDone = 2;
+constexpr int kTagRequest = 3;  // payload: one int64, the runs wanted
+constexpr int kTagRuns = 4;     // payload: int64 run indices
 
 void check(int code, const char* what) {
   if (code != MPI_SUCCESS) {
@@ -47,7 +51,45 @@ void wait_sleeping(MPI_Request& request) {
 }
 }  // namespace
 
-MpiCampaignTransport::MpiCampaignTransport() {
+/// Sends in flight: each buffer lives until its MPI_Isend has completed.
+class MpiCampaignTransport::Outbox {
+ public:
+  void send(std::vector<char> bytes, int to, int tag) {
+    Send& s = sends_.emplace_back();
+    s.bytes = std::move(bytes);
+    check(MPI_Isend(s.bytes.data(), static_cast<int>(s.bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD, &s.request),
+          "MPI_Isend");
+  }
+  /// Forgets the sends that have completed.
+  void collect() {
+    for (auto it = sends_.begin(); it != sends_.end();) {
+      int flag = 0;
+      check(MPI_Test(&it->request, &flag, MPI_STATUS_IGNORE), "MPI_Test");
+      it = flag ? sends_.erase(it) : std::next(it);
+    }
+  }
+  void wait_all() {
+    for (Send& s : sends_) wait_sleeping(s.request);
+    sends_.clear();
+  }
+
+ private:
+  struct Send {
+    std::vector<char> bytes;
+    MPI_Request request = MPI_REQUEST_NULL;
+  };
+  std::list<Send> sends_;  // a list: a send's buffer never moves
+};
+
+namespace {
+std::vector<char> int64_bytes(const std::vector<std::int64_t>& values) {
+  std::vector<char> bytes(values.size() * sizeof(std::int64_t));
+  if (!values.empty()) std::memcpy(bytes.data(), values.data(), bytes.size());
+  return bytes;
+}
+}  // namespace
+
+MpiCampaignTransport::MpiCampaignTransport() : outbox_(std::make_unique<Outbox>()) {
   int provided = 0;
   check(MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
   if (provided < MPI_THREAD_FUNNELED) {
@@ -78,25 +120,62 @@ void MpiCampaignTransport::broadcast(std::vector<std::int64_t>& values) {
   wait_sleeping(request);
 }
 
-void MpiCampaignTransport::send_row(const std::vector<char>& bytes) {
-  check(MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, 0, kTagRow, MPI_COMM_WORLD), "MPI_Send");
+void MpiCampaignTransport::send_row(const std::vector<char>& bytes) { outbox_->send(bytes, 0, kTagRow); }
+
+void MpiCampaignTransport::request_runs(std::int64_t count) { outbox_->send(int64_bytes({count}), 0, kTagRequest); }
+
+void MpiCampaignTransport::send_runs(int to, const std::vector<std::int64_t>& indices) {
+  outbox_->send(int64_bytes(indices), to, kTagRuns);
 }
 
-void MpiCampaignTransport::send_done() {
-  check(MPI_Send(nullptr, 0, MPI_BYTE, 0, kTagDone, MPI_COMM_WORLD), "MPI_Send");
-}
+void MpiCampaignTransport::send_done() { outbox_->send({}, 0, kTagDone); }
 
-bool MpiCampaignTransport::poll(std::vector<char>& bytes, bool& done) {
+bool MpiCampaignTransport::poll(CampaignMessage& message) {
+  outbox_->collect();
   int flag = 0;
   MPI_Status status;
-  MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+  check(MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status), "MPI_Iprobe");
   if (!flag) return false;
   int count = 0;
   MPI_Get_count(&status, MPI_BYTE, &count);
-  bytes.resize(static_cast<std::size_t>(count));
+  std::vector<char> bytes(static_cast<std::size_t>(count));
   check(MPI_Recv(bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
         "MPI_Recv");
-  done = status.MPI_TAG == kTagDone;
+  message.source = status.MPI_SOURCE;
+  message.row.clear();
+  message.runs.clear();
+  message.count = 0;
+  const auto int64s = [&] {
+    if (bytes.size() % sizeof(std::int64_t) != 0) {
+      throw std::runtime_error("MPI: a campaign message of " + std::to_string(bytes.size()) + " bytes from rank " +
+                               std::to_string(status.MPI_SOURCE) + " is not a list of 8-byte integers");
+    }
+    std::vector<std::int64_t> values(bytes.size() / sizeof(std::int64_t));
+    if (!values.empty()) std::memcpy(values.data(), bytes.data(), bytes.size());
+    return values;
+  };
+  switch (status.MPI_TAG) {
+    case kTagRow:
+      message.kind = CampaignMessage::Kind::row;
+      message.row = std::move(bytes);
+      break;
+    case kTagDone:
+      message.kind = CampaignMessage::Kind::done;
+      break;
+    case kTagRequest: {
+      message.kind = CampaignMessage::Kind::request;
+      const std::vector<std::int64_t> values = int64s();
+      message.count = values.empty() ? 0 : values.front();
+      break;
+    }
+    case kTagRuns:
+      message.kind = CampaignMessage::Kind::runs;
+      message.runs = int64s();
+      break;
+    default:
+      throw std::runtime_error("MPI: a campaign message with unknown tag " + std::to_string(status.MPI_TAG) +
+                               " from rank " + std::to_string(status.MPI_SOURCE));
+  }
   return true;
 }
 
@@ -111,6 +190,7 @@ bool MpiCampaignTransport::all_agree(bool ok) {
 void MpiCampaignTransport::finish() {
   if (finished_) return;
   finished_ = true;
+  outbox_->wait_all();
   MPI_Request request;
   MPI_Ibarrier(MPI_COMM_WORLD, &request);
   wait_sleeping(request);
@@ -126,12 +206,15 @@ namespace {
 }
 }  // namespace
 
+class MpiCampaignTransport::Outbox {};
 MpiCampaignTransport::MpiCampaignTransport() { no_mpi(); }
 MpiCampaignTransport::~MpiCampaignTransport() = default;
 void MpiCampaignTransport::broadcast(std::vector<std::int64_t>&) { no_mpi(); }
 void MpiCampaignTransport::send_row(const std::vector<char>&) { no_mpi(); }
+void MpiCampaignTransport::request_runs(std::int64_t) { no_mpi(); }
+void MpiCampaignTransport::send_runs(int, const std::vector<std::int64_t>&) { no_mpi(); }
 void MpiCampaignTransport::send_done() { no_mpi(); }
-bool MpiCampaignTransport::poll(std::vector<char>&, bool&) { no_mpi(); }
+bool MpiCampaignTransport::poll(CampaignMessage&) { no_mpi(); }
 void MpiCampaignTransport::finish() { no_mpi(); }
 bool MpiCampaignTransport::all_agree(bool) { no_mpi(); }
 

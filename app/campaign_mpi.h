@@ -15,6 +15,12 @@
 // non-blocking barrier at the end, so an idle rank does not spin on a core
 // the other ranks' runs need.
 //
+// Messages (point to point, MPI_COMM_WORLD, one tag per CampaignMessage
+// kind): rows and "done" to rank 0, requests for runs to rank 0, run indices
+// from rank 0. Every send is non-blocking (MPI_Isend; the buffer is kept
+// until it completes, checked at each poll and at finish), so two ranks
+// sending to each other at once cannot deadlock whatever the message size.
+//
 // A build without MPI (CMake found none) refuses to run under a launcher,
 // with a message, instead of letting every rank write the whole campaign.
 
@@ -41,15 +47,19 @@ class MpiCampaignTransport : public CampaignTransport {
   int local_size() const { return local_size_; }
   void broadcast(std::vector<std::int64_t>& values) override;
   void send_row(const std::vector<char>& bytes) override;
+  void request_runs(std::int64_t count) override;
+  void send_runs(int to, const std::vector<std::int64_t>& indices) override;
   void send_done() override;
-  bool poll(std::vector<char>& bytes, bool& done) override;
+  bool poll(CampaignMessage& message) override;
   void finish() override;
   /// Collective: true on every rank when ok on every rank (a config that one rank cannot read stops all).
   bool all_agree(bool ok);
 
  private:
+  class Outbox;  // the sends in flight (MPI types stay out of this header)
   int rank_ = 0, size_ = 1, local_size_ = 1;
   bool finished_ = false;
+  std::unique_ptr<Outbox> outbox_;
 };
 
 }  // namespace rlvsim::app

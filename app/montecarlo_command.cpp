@@ -1,5 +1,6 @@
 #include "app/montecarlo_command.h"
 
+#include <sched.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -37,6 +38,15 @@ void install_campaign_interrupt_handlers() {
   action.sa_flags = SA_RESETHAND;
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+}
+
+/// The cores this process may run on (its affinity mask): mpirun binds each
+/// rank, e.g. OpenMPI to one core when it starts 2 ranks or fewer.
+int usable_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return static_cast<int>(std::thread::hardware_concurrency());
+  return CPU_COUNT(&set);
 }
 
 std::string folder_of(const std::string& file) {
@@ -187,8 +197,10 @@ int run_montecarlo_command(const MonteCarloOptions& o) {
   job.runs = o.runs;
   job.threads = o.threads;
   if (job.threads <= 0 && mpi != nullptr) {
-    // The ranks on one node share its cores.
-    job.threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / std::max(1, mpi->local_size()));
+    // The ranks on one node share its cores, and a rank bound to fewer (mpirun's default binding) gets those:
+    // more threads than its cores would only take turns on them.
+    const int share = static_cast<int>(std::thread::hardware_concurrency()) / std::max(1, mpi->local_size());
+    job.threads = std::max(1, std::min(share, usable_cores()));
   }
   job.interrupt_signal = &g_campaign_interrupt;
   install_campaign_interrupt_handlers();
@@ -239,6 +251,14 @@ int run_montecarlo_command(const MonteCarloOptions& o) {
       "({:.2f} runs/s)\n",
       r.done_now, r.complete, r.failed, r.not_run, r.interrupted ? ", campaign interrupted" : "", r.ranks, r.threads,
       r.wall_time_s, static_cast<double>(r.done_now) / std::max(r.wall_time_s, 1e-9));
+  if (r.ranks > 1) {
+    // Who did what: with runs dealt on demand the ranks' last rows come close together.
+    for (std::size_t k = 0; k < r.shares.size(); ++k) {
+      const CampaignRankShare& s = r.shares[k];
+      std::cout << fmt::format("  rank {}: {} runs, {:.1f} s of runs, last row at {:.1f} s of {:.1f} s\n", k, s.runs,
+                               s.busy_s, s.last_row_s, r.runs_wall_time_s);
+    }
+  }
   if (!r.kept.empty()) {
     std::string list;
     for (const auto& k : r.kept) list += (list.empty() ? "" : ", ") + k;

@@ -342,18 +342,20 @@ CampaignResult run_campaign(const Campaign& c, const CampaignOptions& o) {
     result.rows[k].inputs = sample_run(c.spec, k);
     result.rows[k].outputs.assign(c.outputs.size(), kNaN);
   }
+  const bool pulled = static_cast<bool>(o.next_run);
   std::vector<std::size_t> todo = o.indices;
-  if (todo.empty()) {
+  if (todo.empty() && !pulled) {
     todo.resize(n);
     for (std::size_t k = 0; k < n; ++k) todo[k] = k;
   }
   for (const std::size_t k : todo) {
     if (k >= n) throw std::invalid_argument(fmt::format("run_campaign: run index {} of a campaign of {} runs", k, n));
   }
-  const std::size_t count = todo.size();
+  const std::size_t count = pulled ? 0 : todo.size();
   const int hardware = static_cast<int>(std::thread::hardware_concurrency());
-  const int threads = std::max(1, std::min<int>(o.threads > 0 ? o.threads : std::max(1, hardware),
-                                                static_cast<int>(std::max<std::size_t>(count, 1))));
+  const int wanted = o.threads > 0 ? o.threads : std::max(1, hardware);
+  const int threads = pulled ? std::max(1, wanted)
+                             : std::max(1, std::min<int>(wanted, static_cast<int>(std::max<std::size_t>(count, 1))));
   result.threads = threads;
 
   std::atomic<std::size_t> next{0};
@@ -362,9 +364,17 @@ CampaignResult run_campaign(const Campaign& c, const CampaignOptions& o) {
   const auto stopping = [&] { return o.interrupt_signal != nullptr && o.interrupt_signal->load() != 0; };
   const auto worker = [&] {
     while (!stopping()) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= count) return;
-      const std::size_t k = todo[i];
+      std::size_t k = 0;
+      if (pulled) {
+        const std::optional<std::size_t> dealt = o.next_run();
+        if (!dealt) return;
+        k = *dealt;
+        if (k >= n) throw std::invalid_argument(fmt::format("run_campaign: run index {} of a campaign of {} runs", k, n));
+      } else {
+        const std::size_t i = next.fetch_add(1);
+        if (i >= count) return;
+        k = todo[i];
+      }
       CampaignRow row = run_campaign_case(c, k, o.interrupt_signal);
       const bool row_failed = row.status == "failed";
       const bool row_stopped = row.status == "not run";

@@ -130,8 +130,14 @@ struct CampaignOptions {
   long runs = 0;     ///< 0: the spec's runs
   int threads = 0;   ///< 0: std::thread::hardware_concurrency()
   /// The run indices to do (each < runs); empty: all of them. The others are
-  /// "not run" rows of the result (a resumed campaign, a share of MPI ranks).
+  /// "not run" rows of the result (e.g. a resumed campaign).
   std::vector<std::size_t> indices;
+  /// If set, the runs come from here instead of `indices`: each worker thread
+  /// calls it for its next run index (each < runs; it may block until one is
+  /// there) and stops at nullopt. Through it sim/campaign_driver.h deals runs
+  /// to the threads of several processes on demand. Progress totals are then
+  /// 0 (not known in advance).
+  std::function<std::optional<std::size_t>()> next_run;
   /// Called with each finished row (from its worker thread, one call at a
   /// time, before the progress call): the campaign file is written from here.
   std::function<void(const CampaignRow&)> on_row;

@@ -1,6 +1,7 @@
 #include "sim/campaign_driver.h"
 
 #include <chrono>
+#include <condition_variable>
 #include <cstring>
 #include <deque>
 #include <mutex>
@@ -46,6 +47,79 @@ class RowQueue {
  private:
   std::mutex mutex_;
   std::deque<CampaignRow> rows_;
+};
+
+/// The runs this process may start. Its worker threads take them one at a
+/// time (next); the main thread adds the runs dealt to it and closes the
+/// queue when no more will come. Rank 0's holds, closed from the start, every
+/// run not dealt yet, and its main thread takes runs from it for other ranks
+/// (take), except the first `reserved` ones, kept for rank 0's own threads.
+class RunQueue {
+ public:
+  explicit RunQueue(const std::atomic<int>& stop) : stop_(stop) {}
+
+  void reserve(std::size_t count) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    reserved_ = count;
+  }
+
+  void add(std::size_t run) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      runs_.push_back(run);
+    }
+    ready_.notify_one();
+  }
+  void close() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      closed_ = true;
+    }
+    ready_.notify_all();
+  }
+  bool closed() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return closed_;
+  }
+  /// Worker thread: the next run, waiting (asleep) for one; nullopt once the
+  /// queue is closed and empty, or when stopping.
+  std::optional<std::size_t> next() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    ++waiting_;
+    // The timeout only bounds the reaction to `stop`, which nobody notifies.
+    while (runs_.empty() && !closed_ && stop_.load() == 0) ready_.wait_for(lock, std::chrono::milliseconds(50));
+    --waiting_;
+    if (stop_.load() != 0 || runs_.empty()) return std::nullopt;
+    const std::size_t run = runs_.front();
+    runs_.pop_front();
+    if (reserved_ > 0) --reserved_;
+    return run;
+  }
+  /// Main thread of rank 0: up to `count` runs, the first after the reserved
+  /// ones, without waiting.
+  std::vector<std::int64_t> take(std::int64_t count) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<std::int64_t> taken;
+    while (count-- > 0 && runs_.size() > reserved_) {
+      const auto first = runs_.begin() + static_cast<std::ptrdiff_t>(reserved_);
+      taken.push_back(static_cast<std::int64_t>(*first));
+      runs_.erase(first);
+    }
+    return taken;
+  }
+  /// Worker threads waiting with no run queued for them.
+  std::size_t hungry() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return waiting_ > runs_.size() ? waiting_ - runs_.size() : 0;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<std::size_t> runs_;
+  std::size_t waiting_ = 0, reserved_ = 0;
+  bool closed_ = false;
+  const std::atomic<int>& stop_;
 };
 
 /// Flies the kept runs again with a recorder, `threads` at a time, and writes them.
@@ -130,23 +204,32 @@ CampaignJobResult run_campaign_job(const Campaign& c, const CampaignJob& job, Ca
     return result;
   }
   const std::size_t todo = plan.size() - 1;
-  std::vector<std::size_t> mine;
-  for (std::size_t i = 0; i < todo; ++i) {
-    if (static_cast<int>(i % static_cast<std::size_t>(ranks)) == rank) mine.push_back(static_cast<std::size_t>(plan[i + 1]));
-  }
 
-  // The runs go on in the background; this thread writes (rank 0) or sends the rows.
+  // The first deal: rank r gets position r (rank 0's kept for its own threads); rank 0 deals the rest on demand.
   std::atomic<int> stop{0};
   const auto user_stop = [&] { return job.interrupt_signal != nullptr ? job.interrupt_signal->load() : 0; };
+  RunQueue runs(stop);
+  for (std::size_t i = 0; i < todo; ++i) {
+    const bool first_of_another_rank = i > 0 && i < static_cast<std::size_t>(ranks);
+    if (rank == 0 ? !first_of_another_rank : i == static_cast<std::size_t>(rank)) {
+      runs.add(static_cast<std::size_t>(plan[i + 1]));
+    }
+  }
+  if (rank == 0) {
+    runs.reserve(1);
+    runs.close();
+  }
+
+  // The runs go on in the background; this thread writes (rank 0) or sends the rows, and deals.
   RowQueue queue;
-  std::atomic<bool> computing{!mine.empty()};
+  std::atomic<bool> computing{todo > 0};
   std::thread worker;
-  if (!mine.empty()) {
+  if (todo > 0) {
     worker = std::thread([&] {
       CampaignOptions o;
       o.runs = static_cast<long>(n);
-      o.threads = result.threads;
-      o.indices = mine;
+      o.threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(result.threads), todo));
+      o.next_run = [&] { return runs.next(); };
       o.interrupt_signal = &stop;
       o.on_row = [&](const CampaignRow& row) { queue.push(row); };
       run_campaign(c, o);
@@ -156,11 +239,15 @@ CampaignJobResult run_campaign_job(const Campaign& c, const CampaignJob& job, Ca
   int ranks_done = 1;
   std::size_t done = 0, failed = 0;
   bool write_failed = false;
-  std::vector<char> bytes;
-  const auto take = [&](CampaignRow row) {
+  if (rank == 0) result.shares.resize(static_cast<std::size_t>(ranks));
+  const auto take = [&](CampaignRow row, int source) {
     if (row.status != "not run") {
       ++done;
       if (row.status == "failed") ++failed;
+      CampaignRankShare& share = result.shares[static_cast<std::size_t>(source)];
+      ++share.runs;
+      share.busy_s += row.wall_time_s;
+      share.last_row_s = seconds_since(start);
     }
     if (file && !write_failed) {
       try {
@@ -174,7 +261,8 @@ CampaignJobResult run_campaign_job(const Campaign& c, const CampaignJob& job, Ca
     if (row.index < rows.size()) rows[row.index] = std::move(row);
     if (job.progress) job.progress({done, failed, todo, seconds_since(start)});
   };
-  bool sent_done = false;
+  bool asking = false;  // rank > 0: a request for runs waits for its answer
+  CampaignMessage message;
   for (;;) {
     if (const int s = user_stop(); s != 0 && stop.load() == 0) stop = s;
     bool busy = false;
@@ -184,34 +272,54 @@ CampaignJobResult run_campaign_job(const Campaign& c, const CampaignJob& job, Ca
     while (queue.pop(row)) {
       busy = true;
       if (rank == 0) {
-        take(std::move(row));
+        take(std::move(row), 0);
       } else {
         transport->send_row(pack_campaign_row(row));
       }
     }
-    if (rank == 0 && transport != nullptr) {
-      bool rank_done = false;
-      while (transport->poll(bytes, rank_done)) {
+    if (transport != nullptr) {
+      while (transport->poll(message)) {
         busy = true;
-        if (rank_done) {
-          ++ranks_done;
-        } else {
-          take(unpack_campaign_row(bytes.data(), bytes.size()));
+        switch (message.kind) {
+          case CampaignMessage::Kind::row:
+            take(unpack_campaign_row(message.row.data(), message.row.size()), message.source);
+            break;
+          case CampaignMessage::Kind::done:
+            ++ranks_done;
+            break;
+          case CampaignMessage::Kind::request:
+            // Stopping (interrupt, write error): none left, so the rank finishes.
+            transport->send_runs(message.source, stop.load() != 0 ? std::vector<std::int64_t>{}
+                                                                  : runs.take(message.count));
+            break;
+          case CampaignMessage::Kind::runs:
+            asking = false;
+            for (const std::int64_t k : message.runs) runs.add(static_cast<std::size_t>(k));
+            if (message.runs.empty()) runs.close();
+            break;
+        }
+      }
+      if (rank != 0 && !asking && still_computing && stop.load() == 0 && !runs.closed()) {
+        if (const std::size_t hungry = runs.hungry(); hungry > 0) {
+          transport->request_runs(static_cast<std::int64_t>(hungry));
+          asking = true;
+          busy = true;
         }
       }
     }
     if (!still_computing) {
-      if (rank != 0) {
-        if (!sent_done) transport->send_done();
-        sent_done = true;
+      // A rank > 0 leaves once the answer to its last request is in (rank 0 answers until every rank is done).
+      if (rank != 0 && !asking) {
+        transport->send_done();
         break;
       }
-      if (ranks_done == ranks) break;
+      if (rank == 0 && ranks_done == ranks) break;
     }
     if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   if (worker.joinable()) worker.join();
   result.done_now = done;
+  result.runs_wall_time_s = seconds_since(start);
   result.interrupted = user_stop() != 0;
 
   if (rank == 0) {

@@ -6,14 +6,24 @@
 //
 // Several processes. Process (rank) 0 owns the file. It decides the runs to
 // do (all, or the "not run" rows of a resumed file) and sends the list to
-// every rank; rank r does the runs at positions i of that list with
-// i mod K == r (K ranks), on its own pool of threads (run_campaign with
-// CampaignOptions::indices), and sends each row to rank 0 as it finishes;
-// rank 0 writes every row, its own and the others', as it arrives. A row
-// depends on (config, spec, run index) alone, so the file is bit-identical
-// (apart from wall times) whatever K and the threads per rank. Runs are dealt
-// out by position, not on demand: with runs of similar cost, as here, the
-// ranks finish together; an uneven campaign can leave a rank idle at the end.
+// every rank. The runs are then dealt on demand: rank r starts with the run
+// at position r of the list, kept for it (so with at least K runs every one
+// of the K ranks does one), and whenever one of its worker threads is idle its main
+// thread asks rank 0 for as many runs as it has idle threads; rank 0 answers
+// with up to that many from the front of what is left, or with none, which
+// tells the rank to finish. Rank 0's own threads take their runs from the
+// same list directly. A rank's threads run with run_campaign and
+// CampaignOptions::next_run; each row goes to rank 0 as it finishes, and rank
+// 0 writes every row, its own and the others', as it arrives. No rank idles
+// while runs remain, except for the few milliseconds of a request (the main
+// threads poll every 2 ms); at the end a rank idles at most the rest of one
+// run. A row depends on (config, spec, run index) alone, so the file is
+// bit-identical (apart from wall times) whatever K, the threads per rank and
+// which rank did which run. CampaignJobResult::shares says which rank did how
+// many runs in how much time. Measured (README, Monte Carlo, Throughput; 24
+// dispersed 6-DOF runs of 0.8-5 s, 2 ranks on 2 cores): each rank ran for
+// 94-98 % of the campaign, the last rows at most 1.2 s apart; dealt by
+// position, as before, 8 such runs kept one rank idle for 46 % of it.
 //
 // Kept runs (--keep N): after the runs, rank 0 flies the nominal config and
 // the runs of choose_kept_runs (sim/campaign.h) again with a recorder, on its
@@ -40,8 +50,24 @@
 
 namespace rlvsim {
 
-/// Message passing between the processes of a campaign; rank 0 writes.
-/// Without one, the campaign runs in this process alone.
+/// A message between rank 0 and another rank (CampaignTransport::poll).
+struct CampaignMessage {
+  enum class Kind {
+    row,      ///< to rank 0: a finished row, `row` (pack_campaign_row)
+    done,     ///< to rank 0: the sender sends no more messages
+    request,  ///< to rank 0: the sender wants `count` more runs
+    runs,     ///< from rank 0: run indices to do, `runs`; empty: none left, finish
+  };
+  Kind kind = Kind::row;
+  int source = 0;  ///< the sending rank
+  std::vector<char> row;
+  std::vector<std::int64_t> runs;
+  std::int64_t count = 0;
+};
+
+/// Message passing between the processes of a campaign; rank 0 deals the
+/// runs and writes. Without one, the campaign runs in this process alone.
+/// Only one thread of a process calls it. Sends do not wait for the receiver.
 class CampaignTransport {
  public:
   virtual ~CampaignTransport() = default;
@@ -51,13 +77,23 @@ class CampaignTransport {
   virtual void broadcast(std::vector<std::int64_t>& values) = 0;
   /// Rank > 0: a finished row (pack_campaign_row) to rank 0.
   virtual void send_row(const std::vector<char>& bytes) = 0;
-  /// Rank > 0: this rank sends no more rows.
+  /// Rank > 0: asks rank 0 for `count` more runs (answered by a `runs` message).
+  virtual void request_runs(std::int64_t count) = 0;
+  /// Rank 0: run indices for rank `to` (empty: none left).
+  virtual void send_runs(int to, const std::vector<std::int64_t>& indices) = 0;
+  /// Rank > 0: this rank sends no more messages.
   virtual void send_done() = 0;
-  /// Rank 0: a message from another rank if one is waiting (never blocks):
-  /// true with bytes (a row) or with done = true (a rank finished).
-  virtual bool poll(std::vector<char>& bytes, bool& done) = 0;
+  /// A message to this rank if one is waiting (never blocks).
+  virtual bool poll(CampaignMessage& message) = 0;
   /// Collective end of the campaign; waits without spinning.
   virtual void finish() = 0;
+};
+
+/// What one rank did in this session, as rank 0 saw it.
+struct CampaignRankShare {
+  std::size_t runs = 0;     ///< rows finished ("complete" or "failed")
+  double busy_s = 0.0;      ///< [s] the sum of their wall times
+  double last_row_s = 0.0;  ///< [s] when its last row reached rank 0, since the session's start
 };
 
 struct CampaignJob {
@@ -82,6 +118,8 @@ struct CampaignJobResult {
   int threads = 1, ranks = 1;
   double wall_time_s = 0.0;       ///< [s] this session
   std::vector<std::string> kept;  ///< names under /trajectories written now
+  std::vector<CampaignRankShare> shares;  ///< rank 0: one per rank, of the runs done now
+  double runs_wall_time_s = 0.0;  ///< [s] rank 0: until every rank finished its runs (before --keep)
   std::vector<std::string> warnings;
 };
 

@@ -1,7 +1,10 @@
 // `rlvsim montecarlo` end to end, through the binary (RLVSIM_BINARY), on a
 // small point-mass campaign (4-6 runs of about 0.5-1 s):
-//   - under `mpirun -n 2` the campaign file equals the -j 1 one bit for bit
-//     (every /runs dataset but wall times), and records 2 ranks;
+//   - -j 2, and `mpirun -n 2` with 1 and with 2 threads per rank, write the
+//     campaign file of -j 1 bit for bit (every /runs dataset but wall times)
+//     on an uneven campaign (5 runs), the MPI ones record 2 ranks, and each
+//     rank did at least one run, the two adding up to 5 (runs are dealt on
+//     demand, rank r starting with run position r: sim/campaign_driver.h);
 //   - a campaign killed with SIGKILL after two runs leaves a file whose
 //     finished rows are readable, and --resume completes it to the file of an
 //     uninterrupted run, bit for bit;
@@ -34,6 +37,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -115,15 +119,31 @@ std::string read_text(const std::string& path) {
 
 }  // namespace
 
-TEST_CASE("mpirun -n 2 rlvsim montecarlo gives the rows of -j 1, bit for bit") {
+/// The runs of each rank as `rlvsim montecarlo` prints them ("  rank 1: 3 runs, ...").
+std::vector<int> runs_per_rank(const std::string& output, int ranks) {
+  std::vector<int> runs;
+  for (int r = 0; r < ranks; ++r) {
+    std::smatch m;
+    const std::regex line("\\n  rank " + std::to_string(r) + ": ([0-9]+) runs,");
+    runs.push_back(std::regex_search(output, m, line) ? std::stoi(m[1]) : -1);
+  }
+  return runs;
+}
+
+TEST_CASE("mpirun -n 2 rlvsim montecarlo gives the rows of -j 1, bit for bit, and shares the runs") {
   const Result which = shell("command -v mpirun");
   REQUIRE_MESSAGE(which.exit_code == 0, "mpirun is not installed (openmpi-bin, scripts/setup.sh): the MPI campaign "
                                         "of issue 6 cannot be tested");
-  const std::string spec = spec_file(4);
-  const std::string serial = (kTmp / "serial.h5").string(), ranks = (kTmp / "mpi.h5").string();
+  const std::string spec = spec_file(5);
+  const std::string serial = (kTmp / "serial.h5").string();
   const Result one = run_rlvsim(campaign_args(spec, serial) + " -j 1");
   INFO(one.output);
   REQUIRE(one.exit_code == 0);
+  const std::string threaded = (kTmp / "threads.h5").string();
+  const Result two_threads = run_rlvsim(campaign_args(spec, threaded) + " -j 2");
+  INFO(two_threads.output);
+  REQUIRE(two_threads.exit_code == 0);
+  check_same_runs(serial, threaded);
   // As root OpenMPI refuses to start without --allow-run-as-root (CI runs as root).
   const std::string root = ::geteuid() == 0 ? " --allow-run-as-root" : "";
   std::string environment;
@@ -133,16 +153,24 @@ TEST_CASE("mpirun -n 2 rlvsim montecarlo gives the rows of -j 1, bit for bit") {
   const char* asan = std::getenv("ASAN_OPTIONS");
   environment = "ASAN_OPTIONS='" + std::string(asan != nullptr ? asan : "") + ":detect_leaks=0' ";
 #endif
-  const Result two = shell(environment + "mpirun -n 2 --oversubscribe" + root + " " + RLVSIM_BINARY + " " +
-                           campaign_args(spec, ranks) + " -j 1");
-  INFO(two.output);
-  REQUIRE(two.exit_code == 0);
-  CHECK(two.output.find("2 MPI ranks") != std::string::npos);
-  CHECK(two.output.find("with 2 rank(s) x 1 thread(s)") != std::string::npos);
-  check_same_runs(serial, ranks);
-  const rlvsim::CampaignReader r(ranks);
-  CHECK(r.attribute_double("ranks") == 2.0);
-  CHECK(r.strings("status") == std::vector<std::string>(4, "complete"));
+  for (const int threads : {1, 2}) {
+    INFO("mpirun -n 2, -j " << threads);
+    const std::string ranks = (kTmp / ("mpi_" + std::to_string(threads) + ".h5")).string();
+    const Result two = shell(environment + "mpirun -n 2 --oversubscribe" + root + " " + RLVSIM_BINARY + " " +
+                             campaign_args(spec, ranks) + " -j " + std::to_string(threads));
+    INFO(two.output);
+    REQUIRE(two.exit_code == 0);
+    CHECK(two.output.find("2 MPI ranks") != std::string::npos);
+    CHECK(two.output.find("with 2 rank(s) x " + std::to_string(threads) + " thread(s)") != std::string::npos);
+    const std::vector<int> shares = runs_per_rank(two.output, 2);
+    CHECK(shares[0] >= 1);
+    CHECK(shares[1] >= 1);
+    CHECK(shares[0] + shares[1] == 5);
+    check_same_runs(serial, ranks);
+    const rlvsim::CampaignReader r(ranks);
+    CHECK(r.attribute_double("ranks") == 2.0);
+    CHECK(r.strings("status") == std::vector<std::string>(5, "complete"));
+  }
 }
 
 TEST_CASE("a campaign killed with SIGKILL resumes to the file of an uninterrupted run") {
