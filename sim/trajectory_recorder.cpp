@@ -107,9 +107,16 @@ void TrajectoryRecorder::submit() {
     std::unique_lock<std::mutex> lock(mutex_);
     queue_changed_.wait(lock, [&] { return queue_.size() < kQueueBatches; });
     queue_.push_back(std::move(batch_));
+    // The next batch reuses a written one's storage (no allocation, no page
+    // faults: a batch of 256 states is 120 KiB, which malloc maps afresh).
+    if (spare_.empty()) {
+      batch_ = Batch{};
+    } else {
+      batch_ = std::move(spare_.back());
+      spare_.pop_back();
+    }
   }
   queue_changed_.notify_all();
-  batch_ = Batch{};
 }
 
 void TrajectoryRecorder::work() {
@@ -131,6 +138,12 @@ void TrajectoryRecorder::work() {
       error_ = std::current_exception();
       failed_.store(true, std::memory_order_release);
     }
+    batch.system.reset();
+    batch.items.clear();
+    batch.states.clear();
+    batch.rows = 0;
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (spare_.size() < kQueueBatches) spare_.push_back(std::move(batch));
   }
 }
 

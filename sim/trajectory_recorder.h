@@ -131,6 +131,7 @@ class TrajectoryRecorder : public OutputSink {
   std::mutex mutex_;
   std::condition_variable queue_changed_;
   std::deque<Batch> queue_;
+  std::vector<Batch> spare_;  ///< written batches, emptied, their storage kept for reuse (guarded by mutex_)
   bool closing_ = false;
   std::exception_ptr error_;   ///< the output thread's failure (guarded by mutex_)
   std::atomic<bool> failed_{false};  ///< error_ is set
