@@ -44,6 +44,7 @@
 #include <vector>
 
 #include "io/campaign_reader.h"
+#include "tests/campaign_compare.h"
 #include "tests/test_temp_dir.h"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -91,24 +92,8 @@ std::string campaign_args(const std::string& spec, const std::string& out) {
   return "montecarlo --dynamics point_mass --dispersion " + spec + " -o " + out;
 }
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-void check_same_runs(const std::string& a_path, const std::string& b_path) {
-  const rlvsim::CampaignReader a(a_path), b(b_path);
-  const std::vector<std::string> names = a.run_datasets();
-  CHECK(names == b.run_datasets());
-  for (const std::string& name : names) {
-    INFO(name);
-    if (name == "wall_time_s") continue;
-    if (name == "status" || name == "error") {
-      CHECK(a.strings(name) == b.strings(name));
-      continue;
-    }
-    const std::vector<double> x = a.doubles(name), y = b.doubles(name);
-    REQUIRE(x.size() == y.size());
-    for (std::size_t i = 0; i < x.size(); ++i) CHECK(same_bits(x[i], y[i]));
-  }
-}
+using rlvsim::test::check_same_runs;
+using rlvsim::test::same_bits;
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path);

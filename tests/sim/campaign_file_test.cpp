@@ -29,6 +29,7 @@
 #include "sim/campaign.h"
 #include "sim/campaign_driver.h"
 #include "sim/campaign_file.h"
+#include "tests/campaign_compare.h"
 #include "tests/test_temp_dir.h"
 
 namespace rlvsim {
@@ -47,25 +48,8 @@ Campaign campaign(const char* text, const std::string& dynamics = "point_mass") 
   return make_campaign(config, kDataDir, parse_dispersion(ConfigNode(d.at("dispersion"), "/dispersion")));
 }
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-/// Every /runs dataset of two campaign files equal bit for bit, but wall times.
-void check_same_runs(const std::string& a_path, const std::string& b_path) {
-  const CampaignReader a(a_path), b(b_path);
-  const std::vector<std::string> names = a.run_datasets();
-  CHECK(names == b.run_datasets());
-  for (const std::string& name : names) {
-    INFO(name);
-    if (name == "wall_time_s") continue;
-    if (name == "status" || name == "error") {
-      CHECK(a.strings(name) == b.strings(name));
-      continue;
-    }
-    const std::vector<double> x = a.doubles(name), y = b.doubles(name);
-    REQUIRE(x.size() == y.size());
-    for (std::size_t i = 0; i < x.size(); ++i) CHECK(same_bits(x[i], y[i]));
-  }
-}
+using rlvsim::test::check_same_runs;
+using rlvsim::test::same_bits;
 
 std::size_t output_index(const Campaign& c, const std::string& name) {
   for (std::size_t i = 0; i < c.outputs.size(); ++i) {
