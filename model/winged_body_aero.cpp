@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -192,12 +191,12 @@ const std::array<AxisLocation, 2>& WingedBodyAero::mach_alpha(MachAlpha& ma, Gro
   return ma.where[f];
 }
 
-double WingedBodyAero::lookup_one(Group g, std::size_t c, MachAlpha& ma, double x2, const AxisLocation* third) const {
+double WingedBodyAero::lookup_one(Group g, std::size_t c, MachAlpha& ma, double x2) const {
   const Table& t = *group_tables(g)[c];
   if (!plan_.located[g][c]) return lookup(t, ma.mach, ma.alpha_rad, x2);
   const std::array<AxisLocation, 2>& m_a = mach_alpha(ma, g);
   std::array<AxisLocation, 3> where{m_a[0], m_a[1], AxisLocation{}};
-  if (t.dimensions() == 3) where[2] = third != nullptr ? *third : t.locate(2, x2);
+  if (t.dimensions() == 3) where[2] = t.locate(2, x2);
   return t.at(std::span<const AxisLocation>(where.data(), t.dimensions()));
 }
 

@@ -257,9 +257,8 @@ class WingedBodyAero {
   std::array<const Table*, 3> group_tables(Group g) const;
   void plan_lookups();
   const std::array<AxisLocation, 2>& mach_alpha(MachAlpha& ma, Group g) const;
-  /// Table c of group g at (mach, alpha[, x2]) (x2 located on the spot, or
-  /// passed in `third` when already located on the group's first table).
-  double lookup_one(Group g, std::size_t c, MachAlpha& ma, double x2, const AxisLocation* third = nullptr) const;
+  /// Table c of group g at (mach, alpha[, x2]).
+  double lookup_one(Group g, std::size_t c, MachAlpha& ma, double x2) const;
   /// The group's tables at (mach, alpha[, x2]); a missing (null) table gives 0.
   std::array<double, 3> lookup_group(Group g, MachAlpha& ma, double x2) const;
   /// Slope of table c of group g along its axis 2 at (mach, alpha, x2): central or from the right.

@@ -43,6 +43,7 @@
 #include <thread>
 #include <vector>
 
+#include "tests/app/cli_shell.h"
 #include "io/campaign_reader.h"
 #include "tests/campaign_compare.h"
 #include "tests/test_temp_dir.h"
@@ -59,20 +60,8 @@ extern char** environ;
 
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-Result shell(const std::string& command) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using Result = rlvsim::test::ShellResult;
+using rlvsim::test::shell;
 
 Result run_rlvsim(const std::string& args) { return shell(std::string(RLVSIM_BINARY) + " " + args); }
 

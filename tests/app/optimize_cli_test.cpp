@@ -4,6 +4,7 @@
 // 1 the limits not met or a failed run, 2 bad config or arguments).
 #include <doctest/doctest.h>
 
+#include "tests/app/cli_shell.h"
 #include "tests/test_temp_dir.h"
 
 #include <sys/wait.h>
@@ -21,21 +22,9 @@
 
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
+using Result = rlvsim::test::ShellResult;
 
-Result sh(const std::string& args) {
-  const std::string cmd = std::string(RLVSIM_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+Result sh(const std::string& args) { return rlvsim::test::shell(std::string(RLVSIM_BINARY) + " " + args); }
 
 const std::filesystem::path kTmp = rlvsim::test::temp_dir();
 const std::string kMission = std::string(RLVSIM_SOURCE_DIR) + "/config/wbrv/mission.json";

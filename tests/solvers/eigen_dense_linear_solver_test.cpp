@@ -26,6 +26,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "solvers/cvode_integrator.h"
+#include "solvers/sundials_handles.h"
 #include "solvers/eigen_dense_linear_solver.h"
 #include "solvers/integrator.h"
 #include "tests/solvers/test_systems.h"
@@ -33,14 +34,8 @@
 namespace rlvsim {
 namespace {
 
-struct Sundials {
-  Sundials() { SUNContext_Create(nullptr, &context); }
-  ~Sundials() { SUNContext_Free(&context); }
-  SUNContext context = nullptr;
-};
-
 TEST_CASE("the Eigen LU solver returns the chosen solution of a pivoted system") {
-  Sundials s;
+  const SunContextHandle context = make_sun_context();  // solvers/sundials_handles.h
   constexpr int n = 6;
   Eigen::MatrixXd L = Eigen::MatrixXd::Identity(n, n), U = Eigen::MatrixXd::Zero(n, n);
   for (int i = 0; i < n; ++i) {
@@ -54,11 +49,11 @@ TEST_CASE("the Eigen LU solver returns the chosen solution of a pivoted system")
   x_true << 1.0, -2.0, 0.5, 3.0, -0.25, 4.0;
   const Eigen::VectorXd b_true = A * x_true;
 
-  SUNMatrix m = SUNDenseMatrix(n, n, s.context);
+  SUNMatrix m = SUNDenseMatrix(n, n, context.get());
   Eigen::Map<Eigen::MatrixXd>(SUNDenseMatrix_Data(m), n, n) = A;  // column-major, as SUNDIALS stores it
-  N_Vector x = N_VNew_Serial(n, s.context), b = N_VNew_Serial(n, s.context);
+  N_Vector x = N_VNew_Serial(n, context.get()), b = N_VNew_Serial(n, context.get());
   Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(b), n) = b_true;
-  SUNLinearSolver ls = make_eigen_dense_linear_solver(n, s.context);
+  SUNLinearSolver ls = make_eigen_dense_linear_solver(n, context.get());
   REQUIRE(ls != nullptr);
   CHECK(SUNLinSolGetType(ls) == SUNLINEARSOLVER_DIRECT);
   CHECK(SUNLinSolInitialize(ls) == SUNLS_SUCCESS);

@@ -16,16 +16,11 @@
 #include <sunmatrix/sunmatrix_band.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "solvers/sundials_handles.h"
 #include "solvers/eigen_dense_matrix_ops.h"
 
 namespace rlvsim {
 namespace {
-
-struct Sundials {
-  Sundials() { SUNContext_Create(nullptr, &context); }
-  ~Sundials() { SUNContext_Free(&context); }
-  SUNContext context = nullptr;
-};
 
 void fill_random(SUNMatrix a, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1e3, 1e3);
@@ -42,11 +37,11 @@ bool same_bits(SUNMatrix a, SUNMatrix b) {
 }  // namespace
 
 TEST_CASE("copy and scale-add-identity equal SUNDIALS' dense operations bit for bit, also on a clone") {
-  Sundials s;
+  const SunContextHandle context = make_sun_context();  // solvers/sundials_handles.h
   std::mt19937_64 rng(60);
   for (sunindextype n : {1, 3, 17, 60}) {
-    SUNMatrix reference = SUNDenseMatrix(n, n, s.context);
-    SUNMatrix fast = SUNDenseMatrix(n, n, s.context);
+    SUNMatrix reference = SUNDenseMatrix(n, n, context.get());
+    SUNMatrix fast = SUNDenseMatrix(n, n, context.get());
     REQUIRE(use_eigen_dense_matrix_ops(fast));
     SUNMatrix fast_clone = SUNMatClone(fast);
     REQUIRE(fast_clone != nullptr);
@@ -64,7 +59,7 @@ TEST_CASE("copy and scale-add-identity equal SUNDIALS' dense operations bit for 
       INFO("n = " << n << ", c = " << c);
       CHECK(same_bits(fast_clone, reference));
     }
-    SUNMatrix wrong_shape = SUNDenseMatrix(n + 1, n, s.context);
+    SUNMatrix wrong_shape = SUNDenseMatrix(n + 1, n, context.get());
     CHECK(SUNMatCopy(fast, wrong_shape) == SUNMAT_ILL_INPUT);
     SUNMatDestroy(wrong_shape);
     SUNMatDestroy(fast_clone);
@@ -74,8 +69,8 @@ TEST_CASE("copy and scale-add-identity equal SUNDIALS' dense operations bit for 
 }
 
 TEST_CASE("a matrix that is not dense is refused and keeps its operations") {
-  Sundials s;
-  SUNMatrix band = SUNBandMatrix(5, 1, 1, s.context);
+  const SunContextHandle context = make_sun_context();  // solvers/sundials_handles.h
+  SUNMatrix band = SUNBandMatrix(5, 1, 1, context.get());
   const auto before = band->ops->scaleaddi;
   CHECK_FALSE(use_eigen_dense_matrix_ops(band));
   CHECK((band->ops->scaleaddi == before));
