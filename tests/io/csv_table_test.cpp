@@ -14,6 +14,7 @@
 #include <doctest/doctest.h>
 
 #include "tests/test_temp_dir.h"
+#include "tests/shared_data.h"
 
 #include <filesystem>
 #include <fstream>
@@ -88,6 +89,7 @@ TEST_CASE("comments, blank lines, CRLF, quotes and signs are read into named col
 }
 
 TEST_CASE("the Castor 4A thrust file is read with its header and every row") {
+  RLVSIM_SKIP_WITHOUT_SHARED(kCastorFile);
   const CsvTable csv = read_csv_table(kCastorFile);
   // Four comment lines, header on line 5, data on lines 6 to 113 (wc -l).
   CHECK(csv.header_line == 5);
@@ -104,6 +106,7 @@ TEST_CASE("the Castor 4A thrust file is read with its header and every row") {
 }
 
 TEST_CASE("a 1-D table from two columns interpolates between rows") {
+  RLVSIM_SKIP_WITHOUT_SHARED(kCastorFile);
   const Table thrust =
       table_from_csv(read_csv_table(kCastorFile), "t_s", "thrust_vac_N", EdgePolicy::kError);
   CHECK(thrust.dimensions() == 1);
@@ -117,6 +120,7 @@ TEST_CASE("a 1-D table from two columns interpolates between rows") {
 }
 
 TEST_CASE("chosen numeric columns are read from a file that also holds text") {
+  RLVSIM_SKIP_WITHOUT_SHARED(kItraFile);
   const CsvTable csv = read_csv_table(kItraFile, {"T_degC", "alt_km"});
   CHECK(csv.columns == std::vector<std::string>{"T_degC", "alt_km"});
   CHECK(csv.header_line == 8);

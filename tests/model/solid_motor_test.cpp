@@ -31,6 +31,7 @@
 #include <Eigen/Geometry>
 
 #include "io/csv_table.h"
+#include "tests/shared_data.h"
 
 namespace rlvsim {
 namespace {
@@ -156,6 +157,7 @@ TEST_CASE("the burn-out event function is positive while burning and has its roo
 }
 
 TEST_CASE("the thrust at sea level is the vacuum thrust minus p A_e") {
+  RLVSIM_SKIP_WITHOUT_SHARED(kSourceTable);
   const SolidMotor motor(shipped_parameters());
   SolidMotorInput in = burning_at(0.0);
   in.ambient_pressure_Pa = kSeaLevelPressure_Pa;

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "io/csv_table.h"
+#include "tests/shared_data.h"
 
 namespace rlvsim {
 namespace {
@@ -222,6 +223,7 @@ TEST_CASE("log interpolation across the US76 isothermal layer predicts the 16 km
 }
 
 TEST_CASE("the EarthGRAM profile read from its CSV file comes back at every row") {
+  RLVSIM_SKIP_WITHOUT_SHARED(kEarthGramFile);
   CsvTable csv =
       read_csv_table(kEarthGramFile, {"alt_km", "temperature_K", "pressure_Pa", "density_kg_m3",
                                       "speed_of_sound_m_s"});

@@ -22,6 +22,7 @@
 //   height >= 5.8 km), and the report's own T jump at 86 km is 5.1e-7.
 
 #include "model/us1976_atmosphere.h"
+#include "tests/shared_data.h"
 
 #include <doctest/doctest.h>
 
@@ -62,9 +63,11 @@ struct ValidationRow {
   std::string line;
 };
 
+const std::string kValidationPoints =
+    std::string(RLVSIM_SHARED_DIR) + "/vehicle-data/atmosphere/ussa1976_validation_points.csv";
+
 std::vector<ValidationRow> read_validation_points() {
-  const std::string path =
-      std::string(RLVSIM_SHARED_DIR) + "/vehicle-data/atmosphere/ussa1976_validation_points.csv";
+  const std::string& path = kValidationPoints;
   std::ifstream in(path);
   if (!in) {
     FAIL("cannot open " << path
@@ -106,6 +109,7 @@ const std::array<std::string, 5> kNames = {"T", "p", "rho", "a", "mu"};
 }  // namespace
 
 TEST_CASE("US 1976 matches every published validation point within 0.1 percent") {
+  RLVSIM_SKIP_WITHOUT_SHARED(kValidationPoints);
   const US1976Atmosphere atmosphere;
   const std::vector<ValidationRow> rows = read_validation_points();
   // Worst error per quantity, separately below and above 86 km geometric.

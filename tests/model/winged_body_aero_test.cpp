@@ -37,6 +37,7 @@
 
 #include "io/config_reader.h"
 #include "sim/aero_config.h"
+#include "tests/shared_data.h"
 
 namespace rlvsim {
 namespace {
@@ -148,6 +149,7 @@ TEST_CASE("At Mach 5 and alpha 30 deg the basic coefficients are the Shuttle tab
 }
 
 TEST_CASE("Every source breakpoint of the basic table is reproduced, and Mach below 0.25 takes the 0.25 data") {
+  RLVSIM_SKIP_WITHOUT_SHARED(kSsvTidy);
   const WingedBodyAero& model = longitudinal_model();
   int checked = 0;
   for (const auto& entry : ssv().at("SSV_Aero_Longitudinal_Basic")) {
@@ -170,6 +172,7 @@ TEST_CASE("Every source breakpoint of the basic table is reproduced, and Mach be
 }
 
 TEST_CASE("Between breakpoints the coefficients are the bilinear blend of the four source corners") {
+  RLVSIM_SKIP_WITHOUT_SHARED(kSsvTidy);
   // Cell Mach 4..5, alpha 25..30 deg; point at t_M = 0.25, t_alpha = 0.75.
   const double mach = 4.25, alpha = 28.75;
   const double tM = 0.25, ta = 0.75;
@@ -187,6 +190,7 @@ TEST_CASE("Between breakpoints the coefficients are the bilinear blend of the fo
 }
 
 TEST_CASE("Four elevons together give the Shuttle elevator increment, one elevon a quarter, none at zero") {
+  RLVSIM_SKIP_WITHOUT_SHARED(kSsvTidy);
   const WingedBodyAero& model = longitudinal_model();
   const AirData air = air_at(5.0, 30.0);
   const WingedBodyAeroCoefficients clean = model.coefficients(air, kNoRates, {});
@@ -211,6 +215,7 @@ TEST_CASE("Four elevons together give the Shuttle elevator increment, one elevon
 }
 
 TEST_CASE("The body flap adds the source increment, which is zero at zero deflection") {
+  RLVSIM_SKIP_WITHOUT_SHARED(kSsvTidy);
   const WingedBodyAero& model = longitudinal_model();
   const AirData air = air_at(8.0, 40.0);
   const WingedBodyAeroCoefficients clean = model.coefficients(air, kNoRates, {});
@@ -226,6 +231,7 @@ TEST_CASE("The body flap adds the source increment, which is zero at zero deflec
 }
 
 TEST_CASE("The speed brake adds the source increment, which is not zero when closed") {
+  RLVSIM_SKIP_WITHOUT_SHARED(kSsvTidy);
   const WingedBodyAero model = shipped_model();
   const AirData air = air_at(0.25, 0.0);
   const SsvValues basic = source("SSV_Aero_Longitudinal_Basic", 0.25, 0.0, 1.0);
@@ -244,6 +250,7 @@ TEST_CASE("The speed brake adds the source increment, which is not zero when clo
 }
 
 TEST_CASE("Sideslip follows C(beta) = sign(beta) C(|beta|) plus the speed-brake sideslip derivative") {
+  RLVSIM_SKIP_WITHOUT_SHARED(kSsvTidy);
   const WingedBodyAero model = shipped_model();
   for (double beta_deg : {4.0, -4.0}) {
     const double sign = beta_deg > 0 ? 1.0 : -1.0;
@@ -258,6 +265,7 @@ TEST_CASE("Sideslip follows C(beta) = sign(beta) C(|beta|) plus the speed-brake 
 }
 
 TEST_CASE("Differential outer elevons roll the vehicle with half the Shuttle aileron derivative") {
+  RLVSIM_SKIP_WITHOUT_SHARED(kSsvTidy);
   const WingedBodyAero model = shipped_model();
   const AirData air = air_at(5.0, 30.0);
   const SsvValues per_deg = source("SSV_Aero_Lateral_Aileron", 5.0, 30.0, 0.0);  // CYDA, CLNDA, CLLDA at dE 0
@@ -276,6 +284,7 @@ TEST_CASE("Differential outer elevons roll the vehicle with half the Shuttle ail
 }
 
 TEST_CASE("Each rudder carries half the Shuttle rudder derivative") {
+  RLVSIM_SKIP_WITHOUT_SHARED(kSsvTidy);
   const WingedBodyAero model = shipped_model();
   const AirData air = air_at(0.6, 10.0);
   const SsvValues per_deg = source("SSV_Aero_Lateral_Rudder", 0.6, 10.0, 0.0);  // CYDR, CLNDR, CLLDR at dSB 0
@@ -291,6 +300,7 @@ TEST_CASE("Each rudder carries half the Shuttle rudder derivative") {
 }
 
 TEST_CASE("Rate damping opposes the rates with the tabulated derivatives") {
+  RLVSIM_SKIP_WITHOUT_SHARED(kSsvTidy);
   const WingedBodyAero model = shipped_model();
   const double V = 1500.0, b = 4.2, c = 2.1;
   const AirData air = air_at(4.47, 30.0, 0.0, V);
@@ -373,6 +383,7 @@ TEST_CASE("Moments are transferred from the moment reference centre to the CM by
 }
 
 TEST_CASE("pitch_control gives Cm about the CM and the table slopes of the elevons and the body flap") {
+  RLVSIM_SKIP_WITHOUT_SHARED(kSsvTidy);
   const WingedBodyAero& model = longitudinal_model();
   SurfaceDeflections d;
   d.inner_left_elevon_rad = d.inner_right_elevon_rad = d.outer_left_elevon_rad = d.outer_right_elevon_rad =
