@@ -92,12 +92,18 @@ class TrajectoryWriter {
   static constexpr std::size_t kEventChunkRows = 64;
   /// [bytes] room kept free beyond the next block: chunk index, events, attributes.
   static constexpr double kRoomMarginBytes = 1024.0 * 1024.0;
+  /// [rows] default chunk length and write block. HDF5's per-dataset work
+  /// (set extent, select, write, flush) is paid once per block and dataset:
+  /// at 1024 rows it was 1.3 G instructions of a 100 Hz mission (106,000 rows,
+  /// 120 datasets; callgrind), at 8192 rows one eighth of that. A block of the
+  /// WBRV mission's 123-value rows is 8 MB of buffer.
+  static constexpr std::size_t kDefaultBlockRows = 8192;
 
   /// Creates (truncates) the file at path with every dataset empty, and flushes
   /// it. Throws std::runtime_error with the path and the reason (missing folder,
   /// permission denied...) if it cannot; std::invalid_argument for bad signals
   /// or block_rows == 0. block_rows [rows] is the chunk length and write block.
-  TrajectoryWriter(const std::string& path, std::vector<SignalSpec> signals, std::size_t block_rows = 1024);
+  TrajectoryWriter(const std::string& path, std::vector<SignalSpec> signals, std::size_t block_rows = kDefaultBlockRows);
   /// Flushes and closes; never throws (a failure is reported on stderr: call
   /// close() first to get it as an exception).
   ~TrajectoryWriter();

@@ -129,7 +129,7 @@ rlvsim::FileHandle raw_open(const std::string& path) {
   return file;
 }
 
-constexpr std::size_t kBlockRows = 1024;  // [rows] the writer's default block
+constexpr std::size_t kBlockRows = 1024;  // [rows] a block small enough that 2500 rows span 3 (the default is 8192)
 constexpr std::size_t kRows = 2500;       // [rows] > 2 blocks, last one partial
 
 }  // namespace

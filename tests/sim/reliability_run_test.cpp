@@ -39,6 +39,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/hdf5_reader.h"
+#include "io/hdf5_writer.h"
 #include "sim/job.h"
 #include "solvers/cvode_integrator.h"
 #include "tests/solvers/test_systems.h"
@@ -321,7 +322,7 @@ TEST_CASE("a file that fills up mid-run stops the run at once and stays readable
   const std::filesystem::path out = rlvsim::test::temp_dir() / "filled_up.h5";
   std::filesystem::remove(out);
   const std::string log = (rlvsim::test::temp_dir() / "filled_up.log").string();
-  const std::string command = "trap '' XFSZ; ulimit -f 3000; exec '" + std::string(RLVSIM_BINARY) + "' run '" +
+  const std::string command = "trap '' XFSZ; ulimit -f 12000; exec '" + std::string(RLVSIM_BINARY) + "' run '" +
                               kWbrvDir + "/mission_calm.json' -o '" + out.string() + "'";
   const pid_t pid = spawn({"/bin/bash", "-c", command}, log);
   int status = 0;
@@ -334,7 +335,7 @@ TEST_CASE("a file that fills up mid-run stops the run at once and stays readable
   CHECK(text.find("no room for rows") != std::string::npos);
   const rlvsim::TrajectoryReader reader(out.string());
   check_rows(reader);
-  CHECK(reader.rows() >= 1024);
+  CHECK(reader.rows() >= rlvsim::TrajectoryWriter::kDefaultBlockRows);  // the first block fits 12 MB, the second not
   const auto file_status = reader.root_attribute_string("status");
   REQUIRE(file_status.has_value());
   CHECK(file_status->rfind("failed: output error at t = ", 0) == 0);
