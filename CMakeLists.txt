@@ -107,6 +107,10 @@ target_link_libraries(rlvsim_solvers PUBLIC
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
   SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint Eigen3::Eigen fmt::fmt)
 target_compile_options(rlvsim_solvers PRIVATE ${RLVSIM_WARNINGS})
+# Bit for bit SUNDIALS' vector arithmetic: a * x + y must not become an FMA
+# (solvers/eigen_serial_vector_ops.h).
+set_source_files_properties(${CMAKE_SOURCE_DIR}/solvers/eigen_serial_vector_ops.cpp
+  PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 file(GLOB RLVSIM_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/io/*.cpp)
 add_library(rlvsim_io STATIC ${RLVSIM_IO_SOURCES})

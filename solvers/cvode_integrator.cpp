@@ -1,6 +1,7 @@
 #include "solvers/cvode_integrator.h"
 #include "solvers/eigen_dense_linear_solver.h"
 #include "solvers/eigen_dense_matrix_ops.h"
+#include "solvers/eigen_serial_vector_ops.h"
 
 #include <algorithm>
 #include <cmath>
@@ -198,6 +199,9 @@ class CvodeRun {
     y_vec_ = make_serial_vector(n, ctx);
     abstol_ = make_serial_vector(n, ctx);
     work_ = make_serial_vector(n, ctx);
+    // Bit for bit SUNDIALS' vector operations, compiled with optimisation; CVODE's
+    // internal vectors are clones of y_vec_ and carry them; work_ receives CVodeGetDky.
+    for (N_Vector v : {y_vec_.get(), abstol_.get(), work_.get()}) use_eigen_serial_vector_ops(v);
     std::copy(y_.begin(), y_.end(), as_span(y_vec_.get()).begin());
     std::copy(atol.begin(), atol.end(), as_span(abstol_.get()).begin());
 
