@@ -46,20 +46,29 @@ DescentGuidance::DescentGuidance(DescentGuidanceParameters parameters) : p_(std:
           "heat_flux_onset_fraction must be in [0, 1)");
   require(p_.alpha_relief_rad >= 0.0, "alpha_relief_rad must be >= 0");
   require(p_.max_speed_ratio > 0.0 && p_.max_speed_ratio < 1.0, "max_speed_ratio must be in (0, 1)");
+  sin_target_latitude_ = std::sin(p_.target_latitude_rad);
+  cos_target_latitude_ = std::cos(p_.target_latitude_rad);
+  cos_max_bank_ = std::cos(p_.max_bank_rad);
 }
 
 double DescentGuidance::range_to_go_m(double latitude_rad, double longitude_rad) const {
-  const double phi_t = p_.target_latitude_rad;
-  const double h = haversine(phi_t - latitude_rad) +
-                   std::cos(latitude_rad) * std::cos(phi_t) * haversine(p_.target_longitude_rad - longitude_rad);
+  return range_to_go_m(latitude_rad, longitude_rad, std::cos(latitude_rad));
+}
+
+double DescentGuidance::range_to_go_m(double latitude_rad, double longitude_rad, double cos_latitude) const {
+  const double h = haversine(p_.target_latitude_rad - latitude_rad) +
+                   cos_latitude * cos_target_latitude_ * haversine(p_.target_longitude_rad - longitude_rad);
   return 2.0 * p_.earth_radius_m * std::asin(std::sqrt(std::clamp(h, 0.0, 1.0)));
 }
 
 double DescentGuidance::bearing_to_target_rad(double latitude_rad, double longitude_rad) const {
-  const double phi_t = p_.target_latitude_rad;
+  return bearing_to_target_rad(longitude_rad, std::sin(latitude_rad), std::cos(latitude_rad));
+}
+
+double DescentGuidance::bearing_to_target_rad(double longitude_rad, double sin_latitude, double cos_latitude) const {
   const double dl = p_.target_longitude_rad - longitude_rad;
-  return std::atan2(std::sin(dl) * std::cos(phi_t),
-                    std::cos(latitude_rad) * std::sin(phi_t) - std::sin(latitude_rad) * std::cos(phi_t) * std::cos(dl));
+  return std::atan2(std::sin(dl) * cos_target_latitude_,
+                    cos_latitude * sin_target_latitude_ - sin_latitude * cos_target_latitude_ * std::cos(dl));
 }
 
 double DescentGuidance::glide_range_m(double altitude_m, double speed_m_s, double lift_to_drag) const {
@@ -71,9 +80,10 @@ double DescentGuidance::glide_range_m(double altitude_m, double speed_m_s, doubl
 
 DescentGuidance::Signals DescentGuidance::signals(const DescentGuidanceInputs& in) const {
   Signals s{};
-  s.range_to_go_m = range_to_go_m(in.latitude_rad, in.longitude_rad);
+  const double sin_latitude = std::sin(in.latitude_rad), cos_latitude = std::cos(in.latitude_rad);
+  s.range_to_go_m = range_to_go_m(in.latitude_rad, in.longitude_rad, cos_latitude);
   s.glide_range_m = glide_range_m(in.altitude_m, in.v_ned_m_s.norm(), in.lift_to_drag);
-  s.bearing_rad = bearing_to_target_rad(in.latitude_rad, in.longitude_rad);
+  s.bearing_rad = bearing_to_target_rad(in.longitude_rad, sin_latitude, cos_latitude);
   const double heading_rad = std::atan2(in.v_ned_m_s.y(), in.v_ned_m_s.x());
   s.heading_error_rad = wrap_angle_difference(s.bearing_rad, heading_rad);
   const double n_on = p_.load_onset_fraction * p_.max_load_factor;
@@ -88,7 +98,7 @@ DescentGuidanceCommand DescentGuidance::command(const DescentGuidanceInputs& in,
   // Energy bank: acos of the range ratio, zero while under-ranging.
   double mu_energy = 0.0;
   if (s.glide_range_m > 0.0) {
-    const double ratio = std::clamp(s.range_to_go_m / s.glide_range_m, std::cos(p_.max_bank_rad), 1.0);
+    const double ratio = std::clamp(s.range_to_go_m / s.glide_range_m, cos_max_bank_, 1.0);
     mu_energy = std::acos(ratio);
   }
   const double mu_heading =
@@ -115,13 +125,18 @@ double DescentGuidance::g_bank_reversal(const DescentGuidanceInputs& in, BankSid
   return p_.reversal_deadband_rad + sign * heading_error;
 }
 
+double DescentGuidance::g_bank_reversal(const DescentGuidanceCommand& command, BankSide side) const {
+  const double sign = side == BankSide::kRight ? 1.0 : -1.0;
+  return p_.reversal_deadband_rad + sign * command.heading_error_rad;
+}
+
 DescentGuidanceSwitches DescentGuidance::switching_functions(const DescentGuidanceInputs& in,
                                                              BankSide side) const {
   const Signals s = signals(in);
   DescentGuidanceSwitches g;
   g.bank_reversal = p_.reversal_deadband_rad + (side == BankSide::kRight ? 1.0 : -1.0) * s.heading_error_rad;
   g.over_range = s.glide_range_m - s.range_to_go_m;
-  g.bank_limit = s.range_to_go_m - s.glide_range_m * std::cos(p_.max_bank_rad);
+  g.bank_limit = s.range_to_go_m - s.glide_range_m * cos_max_bank_;
   g.load_onset = in.load_factor - p_.load_onset_fraction * p_.max_load_factor;
   g.load_limit = in.load_factor - p_.max_load_factor;
   g.heat_onset = in.heat_flux_W_m2 - p_.heat_flux_onset_fraction * p_.max_heat_flux_W_m2;

@@ -150,6 +150,9 @@ class DescentGuidance {
   DescentGuidanceSwitches switching_functions(const DescentGuidanceInputs& in, BankSide side) const;
   /// [rad] g of the bank reversal: dpsi_db + s dpsi.
   double g_bank_reversal(const DescentGuidanceInputs& in, BankSide side) const;
+  /// The same g from the heading error of a command() of the same inputs
+  /// (bit for bit: command() computes dpsi as the other overload does).
+  double g_bank_reversal(const DescentGuidanceCommand& command, BankSide side) const;
   /// The side that turns towards the target (right if dpsi >= 0).
   BankSide bank_side_toward_target(const DescentGuidanceInputs& in) const;
 
@@ -172,8 +175,14 @@ class DescentGuidance {
     double range_to_go_m, glide_range_m, bearing_rad, heading_error_rad, load_ramp, heat_ramp;
   };
   Signals signals(const DescentGuidanceInputs& in) const;
+  // The range and bearing formulas with the current latitude's cosine (and
+  // sine) given: signals() takes them once for both.
+  double range_to_go_m(double latitude_rad, double longitude_rad, double cos_latitude) const;
+  double bearing_to_target_rad(double longitude_rad, double sin_latitude, double cos_latitude) const;
 
   DescentGuidanceParameters p_;
+  // Functions of the parameters alone, taken once.
+  double sin_target_latitude_, cos_target_latitude_, cos_max_bank_;
 };
 
 }  // namespace rlvsim

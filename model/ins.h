@@ -89,6 +89,7 @@ struct InsOutput {
   Eigen::Vector3d omega_body = Eigen::Vector3d::Zero();           ///< [rad/s] sensed rate w.r.t. ECI, body axes
   Eigen::Vector3d specific_force_body = Eigen::Vector3d::Zero();  ///< [m/s^2] sensed specific force, body axes
   Quaternion q_eci_to_body = Quaternion(1.0, 0.0, 0.0, 0.0);      ///< [1] navigation attitude, normalised
+  Eigen::Matrix3d C_body_from_eci = Eigen::Matrix3d::Identity();  ///< dcm_b_from_a(q_eci_to_body), for the autopilot
   Eigen::Vector3d euler_ned = Eigen::Vector3d::Zero();            ///< [rad] roll, pitch, yaw (3-2-1) w.r.t. NED
 };
 
@@ -110,9 +111,10 @@ class Ins {
 
   /// Sensed signals from the state at t [s]. true_specific_force_body [m/s^2]
   /// is used only without a lag (the accelerometer is then algebraic);
-  /// C_ned_from_eci is the NED frame the Euler angles refer to.
+  /// C_ned_from_eci is the NED frame the Euler angles refer to; with
+  /// EulerAngles::kSkip (they are output only) euler_ned stays zero.
   InsOutput sensed(double t_s, std::span<const double> y, const Eigen::Vector3d& true_specific_force_body,
-                   const Eigen::Matrix3d& C_ned_from_eci) const;
+                   const Eigen::Matrix3d& C_ned_from_eci, EulerAngles angles = EulerAngles::kCompute) const;
 
   /// Initial state with sensed = true at t0: gyro_rate = omega_body,
   /// gyro_rate_dot = 0, nav_quaternion = q_eci_to_body / |q|, accel_lag =

@@ -81,10 +81,12 @@ Quaternion quaternion_derivative(const Quaternion& q, const Eigen::Vector3d& w) 
 Eigen::Vector3d euler321_from_dcm(const Eigen::Matrix3d& C) {
   const double s_theta = std::clamp(-C(0, 2), -1.0, 1.0);
   const double pitch = std::asin(s_theta);
-  const double roll = std::atan2(C(1, 2), C(2, 2));
+  const double roll = roll321_from_dcm(C);
   const double yaw = std::atan2(C(0, 1), C(0, 0));
   return {roll, pitch, yaw};
 }
+
+double roll321_from_dcm(const Eigen::Matrix3d& C) { return std::atan2(C(1, 2), C(2, 2)); }
 
 Eigen::Matrix3d dcm_from_euler321(double roll, double pitch, double yaw) {
   return frame_rotation(1, roll) * frame_rotation(2, pitch) * frame_rotation(3, yaw);

@@ -40,6 +40,15 @@ Quaternion quaternion_derivative(const Quaternion& q_a_to_b, const Eigen::Vector
 /// 3-2-1 Euler angles [roll, pitch, yaw] of C_b_from_a (yaw in (-pi, pi]).
 Eigen::Vector3d euler321_from_dcm(const Eigen::Matrix3d& C_b_from_a);
 
+/// The roll of euler321_from_dcm() alone (the same value, bit for bit),
+/// without the pitch and yaw a caller does not need.
+double roll321_from_dcm(const Eigen::Matrix3d& C_b_from_a);
+
+/// Whether an evaluation computes Euler angles that only the output reads
+/// (FlightEnvironment::evaluate, Ins::sensed): a right-hand side or root
+/// function that writes no output row skips their asin and two atan2.
+enum class EulerAngles { kCompute, kSkip };
+
 /// C_b_from_a = R1(roll) R2(pitch) R3(yaw).
 Eigen::Matrix3d dcm_from_euler321(double roll_rad, double pitch_rad, double yaw_rad);
 

@@ -122,6 +122,17 @@ Table::Table(std::string name, std::vector<TableAxis> axes, std::vector<double> 
     throw std::invalid_argument(prefix + "value " + std::to_string(k) + " (" + index.str() +
                                 ") is " + format_number(values_[k]) + " (must be finite)");
   }
+  // Layout key: 15 bits of breakpoint count per axis (0: no such axis; a
+  // count is >= 1), all_linear_ in bit 60.
+  layout_key_ = all_linear_ ? std::uint64_t{1} << 60 : 0;
+  for (std::size_t d = 0; d < axes_.size(); ++d) {
+    const std::size_t n = axes_[d].breakpoints.size();
+    if (n >= (std::size_t{1} << 15)) {
+      layout_key_ = kNoLayoutKey;
+      break;
+    }
+    layout_key_ |= static_cast<std::uint64_t>(n) << (15 * d);
+  }
   // Bessel slope coefficients of every node of every cubic axis (file comment):
   // m_k = c[0] f_first + c[1] f_first+1 + c[2] f_first+2, first = slope_stencil_first(k, n).
   for (std::size_t d = 0; d < axes_.size(); ++d) {
@@ -426,6 +437,24 @@ bool Table::same_axis(std::size_t d, const Table& other, std::size_t other_d) co
   return a.name == o.name && a.breakpoints == o.breakpoints && a.edge == o.edge && a.interpolation == o.interpolation;
 }
 
+Table Table::last_axis_slice(const AxisLocation& where) const {
+  if (axes_.empty() || !all_linear_ || where.nan) {
+    throw std::invalid_argument(table_prefix(name_) + "last_axis_slice needs a table of linear axes and a location "
+                                "that is not NaN");
+  }
+  // The first stage of blend_cell: corner pairs (2j, 2j+1) differ in the
+  // last axis alone, whose stride is 1, and blend with its t.
+  const std::size_t last = axes_.size() - 1;
+  const std::size_t n_last = axes_[last].breakpoints.size();
+  const std::size_t lower = where.cell, upper = where.cell + corner_step_[last];
+  std::vector<double> sliced(values_.size() / n_last);
+  for (std::size_t r = 0; r < sliced.size(); ++r) {
+    sliced[r] = blend(values_[r * n_last + lower], values_[r * n_last + upper], where.t);
+  }
+  std::vector<TableAxis> axes(axes_.begin(), axes_.begin() + static_cast<std::ptrdiff_t>(last));
+  return Table(name_ + " at " + axes_[last].name + " " + format_number(where.x), std::move(axes), std::move(sliced));
+}
+
 void Table::check_located(std::span<const AxisLocation> where, std::size_t axis) const {
   if (where.size() != axes_.size()) throw_wrong_arity(where.size());
   if (axis != kMaxDimensions && axis >= axes_.size()) {
@@ -483,6 +512,9 @@ void Table::at_same_axes(std::span<const Table* const> tables, std::span<const A
   const Table& first = *tables[0];
   bool together = first.all_linear_ && where.size() == first.axes_.size();
   for (const Table* t : tables) {
+    // Equal keys: equal numbers of axes and of breakpoints on each, so equal
+    // strides, corner steps and sizes (the layout is all the blend needs).
+    if (first.layout_key_ != kNoLayoutKey && t->layout_key_ == first.layout_key_) continue;
     together = together && t->all_linear_ && t->axes_.size() == first.axes_.size() && t->stride_ == first.stride_ &&
                t->corner_step_ == first.corner_step_ && t->values_.size() == first.values_.size();
   }
@@ -638,6 +670,59 @@ double Table::central_slope(std::span<const double> x, std::size_t axis) const {
     }
   }
   return 0.5 * (one_sided_slope(x, axis, false) + one_sided_slope(x, axis, true));
+}
+
+TableSlice::TableSlice(const Table& table, double x_last)
+    : x_last_(x_last),
+      value_([&] {
+        if (table.dimensions() == 0 || std::isnan(x_last)) {
+          throw std::invalid_argument(table_prefix(table.name()) + "a slice needs an axis and a coordinate that is "
+                                      "not NaN");
+        }
+        return table.last_axis_slice(table.locate(table.dimensions() - 1, x_last));
+      }()),
+      right_(slope_faces(table, x_last, true)),
+      left_(slope_faces(table, x_last, false)) {
+  // Table::central_slope(where, axis): strictly inside a cell of a kLinear axis one side suffices.
+  const TableAxis& axis = table.axis(table.dimensions() - 1);
+  const std::vector<double>& b = axis.breakpoints;
+  if (axis.interpolation == TableInterpolation::kLinear && b.size() > 1 && x_last > b.front() && x_last < b.back()) {
+    const std::size_t i = table.locate(table.dimensions() - 1, x_last).cell;
+    central_is_right_ = x_last > b[i] && x_last < b[i + 1];
+  }
+}
+
+std::optional<TableSlice::SlopeFaces> TableSlice::slope_faces(const Table& table, double x_last, bool right) {
+  // Table::one_sided_slope_located on the held axis: the blend at t = 0 and
+  // t = 1 of the slope's cell, or no cell (slope 0). x_last is not NaN and
+  // within a kError axis (the value slice's locate() has checked both).
+  const std::size_t axis = table.dimensions() - 1;
+  const std::vector<double>& b = table.axis(axis).breakpoints;
+  if (b.size() == 1) return std::nullopt;
+  const std::optional<std::size_t> cell = table.slope_cell(axis, x_last, right);
+  if (!cell) return std::nullopt;
+  AxisLocation face;
+  face.x = x_last;
+  face.cell = *cell;
+  face.t = 0.0;
+  Table lower = table.last_axis_slice(face);
+  face.t = 1.0;
+  Table upper = table.last_axis_slice(face);
+  return SlopeFaces{std::move(lower), std::move(upper), b[*cell + 1] - b[*cell]};
+}
+
+double TableSlice::slope(const std::optional<SlopeFaces>& faces, std::span<const AxisLocation> where) {
+  if (!faces) return 0.0;
+  const double upper = faces->upper.at(where);
+  const double lower = faces->lower.at(where);
+  return (upper - lower) / faces->width;
+}
+
+double TableSlice::right_slope(std::span<const AxisLocation> where) const { return slope(right_, where); }
+
+double TableSlice::central_slope(std::span<const AxisLocation> where) const {
+  if (central_is_right_) return slope(right_, where);
+  return 0.5 * (slope(left_, where) + slope(right_, where));
 }
 
 void Table::throw_out_of_range(std::size_t d, double x) const {

@@ -70,6 +70,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -176,6 +177,17 @@ class Table {
   /// (name, breakpoints, edge policy, interpolation), so a location on one
   /// serves the other.
   bool same_axis(std::size_t d, const Table& other, std::size_t other_d) const;
+  /// The (D-1)-axis table of this one with its last axis held at `where`
+  /// (where = locate(D-1, x), not NaN): the corner blend does the last axis
+  /// first, so its first stage, done here once, leaves a table whose located
+  /// lookup at the other axes is at(where of every axis), bit for bit (also
+  /// with a cell and t of one-sided slope faces, t = 0 or 1). Axes 0..D-2 are
+  /// this table's, so their locations serve both. Every axis linear
+  /// (all_linear()) and D >= 1, else std::invalid_argument.
+  Table last_axis_slice(const AxisLocation& where) const;
+  /// Every axis interpolates linearly (kLinear, or kCubic on fewer than
+  /// three breakpoints, which is the same blend): the fast corner blend.
+  bool all_linear() const { return all_linear_; }
 
   const std::string& name() const { return name_; }
   std::size_t dimensions() const { return axes_.size(); }
@@ -213,6 +225,7 @@ class Table {
   /// One-sided slope along `axis` (right = true: from the right).
   double one_sided_slope(std::span<const double> x, std::size_t axis, bool right) const;
   [[noreturn]] void throw_out_of_range(std::size_t axis, double x) const;
+  friend class TableSlice;  // slope_cell: the faces of the held axis's slopes
   [[noreturn]] void throw_wrong_arity(std::size_t n) const;
 
   std::string name_;
@@ -225,9 +238,55 @@ class Table {
   /// the lower one, blended with weight 0).
   std::array<std::size_t, kMaxDimensions> corner_step_{};
   bool all_linear_ = true;  ///< every axis kLinear: the fast corner blend
+  /// The layout (number of axes, breakpoints per axis, all_linear_) packed
+  /// into one word when it fits (fewer than 2^15 breakpoints per axis), else
+  /// kNoLayoutKey: at_same_axes compares keys instead of the stride arrays.
+  std::uint64_t layout_key_ = 0;
+  static constexpr std::uint64_t kNoLayoutKey = ~std::uint64_t{0};
   /// [1/axis unit] per cubic axis (empty otherwise): node k's slope as weights
   /// on its three-node stencil (see table.cpp).
   std::array<std::vector<std::array<double, 3>>, kMaxDimensions> slope_coefficients_{};
+};
+
+/// A table's look-ups with its last axis held at one coordinate (a control
+/// surface at zero deflection, say): at(), right_slope() and central_slope()
+/// along that axis of the full table there, bit for bit, from the locations
+/// of the other axes alone. Built once (Table::last_axis_slice): the value
+/// and the two faces of each one-sided slope's cell, so a look-up is a
+/// (D-1)-axis corner blend instead of a D-axis one. Every axis linear, D >= 1
+/// (std::invalid_argument otherwise, and for a NaN x); std::out_of_range as
+/// locate() for x outside a kError axis.
+class TableSlice {
+ public:
+  TableSlice(const Table& table, double x_last);
+
+  /// [axis unit] the held coordinate of the last axis.
+  double x_last() const { return x_last_; }
+  /// The (D-1)-axis table of the values at x_last (for Table::at_same_axes).
+  const Table& values() const { return value_; }
+  /// where: locations of axes 0..D-2 (of the full table or of values()).
+  /// = table.at(where, locate(D-1, x_last)).
+  double at(std::span<const AxisLocation> where) const { return value_.at(where); }
+  /// = table.right_slope(where, locate(D-1, x_last), D-1).
+  double right_slope(std::span<const AxisLocation> where) const;
+  /// = table.central_slope(where, locate(D-1, x_last), D-1).
+  double central_slope(std::span<const AxisLocation> where) const;
+
+ private:
+  /// The interpolant on the two faces of a one-sided slope's cell and its
+  /// width; absent where the slope is 0 (beyond a clamped end, 1-point axis).
+  struct SlopeFaces {
+    Table lower, upper;
+    double width = 0.0;  ///< [last axis unit] b_{i+1} - b_i
+  };
+  static std::optional<SlopeFaces> slope_faces(const Table& table, double x_last, bool right);
+  static double slope(const std::optional<SlopeFaces>& faces, std::span<const AxisLocation> where);
+
+  double x_last_ = 0.0;
+  Table value_;
+  std::optional<SlopeFaces> right_, left_;
+  /// x_last strictly inside a cell of a kLinear axis: the central slope is the right one.
+  bool central_is_right_ = false;
 };
 
 }  // namespace rlvsim

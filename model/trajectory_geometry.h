@@ -27,6 +27,19 @@ struct GroundRange {
 GroundRange ground_range(double launch_latitude_rad, double launch_longitude_rad, double launch_azimuth_rad,
                          double latitude_rad, double longitude_rad, double radius_m);
 
+/// ground_range() from one launch point and azimuth, whose sine and cosine are
+/// taken once here instead of at every call (the output takes two ranges a
+/// row); range() is ground_range() bit for bit.
+class GroundTrack {
+ public:
+  GroundTrack(double launch_latitude_rad, double launch_longitude_rad, double launch_azimuth_rad, double radius_m);
+  GroundRange range(double latitude_rad, double longitude_rad) const;
+
+ private:
+  double lat0_, lon0_, azimuth_, radius_m_;
+  double sin_lat0_, cos_lat0_;
+};
+
 /// [rad] flight-path angle of an Earth-relative NED velocity (0 if at rest).
 double flight_path_angle(const Eigen::Vector3d& v_ned);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <span>
 #include <stdexcept>
@@ -19,6 +20,9 @@ double lookup(const Table& t, double x0, double x1 = 0.0, double x2 = 0.0) {
   const std::array<double, 3> x{x0, x1, x2};
   return t(std::span<const double>(x.data(), t.dimensions()));
 }
+
+/// x is +0.0 (its bits; -0.0 is located with t = -0 and is looked up in full).
+bool is_plus_zero(double x) { return std::bit_cast<std::uint64_t>(x) == 0; }
 
 std::string axes_text(const std::vector<std::string>& names) {
   std::string s = "(";
@@ -178,30 +182,67 @@ void WingedBodyAero::plan_lookups() {
       for (std::size_t d = 0; d < key.dimensions(); ++d) same = same && t->same_axis(d, key, d);
       plan_.located[g][c] = same;
     }
+    plan_zero_slices(static_cast<Group>(g));
   }
 }
 
-const std::array<AxisLocation, 2>& WingedBodyAero::mach_alpha(MachAlpha& ma, Group g) const {
+void WingedBodyAero::plan_zero_slices(Group g) {
+  // The 3-D tables at deflection (or |beta|) 0: the trim moment, L/D and the
+  // control derivatives are evaluated there every time.
+  const auto tables = group_tables(g);
+  plan_.all_at_zero[g] = false;
+  if (tables[0]->dimensions() != 3) return;
+  bool all = true;
+  for (std::size_t c = 0; c < 3; ++c) {
+    plan_.at_zero[g][c].reset();
+    if (!plan_.located[g][c]) continue;
+    const Table& t = *tables[c];
+    const std::vector<double>& b = t.axis(2).breakpoints;
+    const bool locatable = t.axis(2).edge != EdgePolicy::kError || (b.front() <= 0.0 && 0.0 <= b.back());
+    if (t.all_linear() && locatable) {
+      plan_.at_zero[g][c].emplace(t, 0.0);
+    } else {
+      all = false;
+    }
+  }
+  plan_.all_at_zero[g] = all;
+}
+
+const std::array<AxisLocation, 2>& WingedBodyAero::mach_alpha(Condition& ma, Group g) const {
   const std::size_t f = plan_.family[g];
-  if (!ma.found[f]) {
+  if (!ma.found_[f]) {
     const Table& key = *group_tables(static_cast<Group>(f))[0];
-    ma.where[f] = {key.locate(0, ma.mach), key.locate(1, ma.alpha_rad)};
-    ma.found[f] = true;
+    ma.where_[f] = {key.locate(0, ma.mach_), key.locate(1, ma.alpha_rad_)};
+    ma.found_[f] = true;
   }
-  return ma.where[f];
+  return ma.where_[f];
 }
 
-double WingedBodyAero::lookup_one(Group g, std::size_t c, MachAlpha& ma, double x2) const {
+void WingedBodyAero::adopt(Condition& ma) const {
+  if (ma.model_ == this) return;
+  ma.model_ = this;
+  ma.found_.fill(false);
+  for (Condition::Memo& m : ma.memo_) m.valid = false;
+}
+
+double WingedBodyAero::lookup_one(Group g, std::size_t c, Condition& ma, double x2) const {
   const Table& t = *group_tables(g)[c];
-  if (!plan_.located[g][c]) return lookup(t, ma.mach, ma.alpha_rad, x2);
+  if (!plan_.located[g][c]) return lookup(t, ma.mach_, ma.alpha_rad_, x2);
   const std::array<AxisLocation, 2>& m_a = mach_alpha(ma, g);
+  if (plan_.at_zero[g][c] && is_plus_zero(x2)) return plan_.at_zero[g][c]->at(m_a);
   std::array<AxisLocation, 3> where{m_a[0], m_a[1], AxisLocation{}};
   if (t.dimensions() == 3) where[2] = t.locate(2, x2);
   return t.at(std::span<const AxisLocation>(where.data(), t.dimensions()));
 }
 
-std::array<double, 3> WingedBodyAero::lookup_group(Group g, MachAlpha& ma, double x2) const {
+std::array<double, 3> WingedBodyAero::lookup_group(Group g, Condition& ma, double x2) const {
+  // The last look-up of this group at this condition, if at the same x2.
+  Condition::Memo& memo = ma.memo_[g];
+  const std::uint64_t x2_bits = std::bit_cast<std::uint64_t>(x2);
+  if (memo.valid && memo.x2_bits == x2_bits) return memo.values;
   const auto tables = group_tables(g);
+  // At x2 = +0 the (mach, alpha) tables of the slices at zero (same numbers).
+  const bool at_zero = plan_.all_at_zero[g] && is_plus_zero(x2);
   std::array<double, 3> out{0.0, 0.0, 0.0};
   // The tables with the first one's axes: one location, one corner search.
   std::array<const Table*, 3> together{};
@@ -210,45 +251,50 @@ std::array<double, 3> WingedBodyAero::lookup_group(Group g, MachAlpha& ma, doubl
   for (std::size_t c = 0; c < 3; ++c) {
     if (tables[c] == nullptr) continue;
     if (plan_.located[g][c]) {
-      together[n] = tables[c];
+      together[n] = at_zero ? &plan_.at_zero[g][c]->values() : tables[c];
       slot[n++] = c;
     } else {
-      out[c] = lookup(*tables[c], ma.mach, ma.alpha_rad, x2);
+      out[c] = lookup(*tables[c], ma.mach_, ma.alpha_rad_, x2);
     }
   }
-  if (n == 0) return out;
-  const std::array<AxisLocation, 2>& m_a = mach_alpha(ma, g);
-  const std::size_t dims = tables[0]->dimensions();
-  std::array<AxisLocation, 3> where{m_a[0], m_a[1], AxisLocation{}};
-  if (dims == 3) where[2] = tables[0]->locate(2, x2);
-  std::array<double, 3> values{};
-  Table::at_same_axes(std::span<const Table* const>(together.data(), n),
-                      std::span<const AxisLocation>(where.data(), dims), std::span<double>(values.data(), n));
-  for (std::size_t k = 0; k < n; ++k) out[slot[k]] = values[k];
+  if (n > 0) {
+    const std::array<AxisLocation, 2>& m_a = mach_alpha(ma, g);
+    const std::size_t dims = at_zero ? 2 : tables[0]->dimensions();
+    std::array<AxisLocation, 3> where{m_a[0], m_a[1], AxisLocation{}};
+    if (dims == 3) where[2] = tables[0]->locate(2, x2);
+    std::array<double, 3> values{};
+    Table::at_same_axes(std::span<const Table* const>(together.data(), n),
+                        std::span<const AxisLocation>(where.data(), dims), std::span<double>(values.data(), n));
+    for (std::size_t k = 0; k < n; ++k) out[slot[k]] = values[k];
+  }
+  memo = {x2_bits, true, out};
   return out;
 }
 
-double WingedBodyAero::slope_one(Group g, std::size_t c, MachAlpha& ma, double x2, bool central) const {
+double WingedBodyAero::slope_one(Group g, std::size_t c, Condition& ma, double x2, bool central) const {
   const Table& t = *group_tables(g)[c];
   if (t.dimensions() != 3) return 0.0;
   if (!plan_.located[g][c]) {
-    const std::array<double, 3> x{ma.mach, ma.alpha_rad, x2};
+    const std::array<double, 3> x{ma.mach_, ma.alpha_rad_, x2};
     return central ? t.central_slope(x, 2) : t.right_slope(x, 2);
   }
   const std::array<AxisLocation, 2>& m_a = mach_alpha(ma, g);
+  if (plan_.at_zero[g][c] && is_plus_zero(x2)) {
+    const TableSlice& s = *plan_.at_zero[g][c];
+    return central ? s.central_slope(m_a) : s.right_slope(m_a);
+  }
   const std::array<AxisLocation, 3> where{m_a[0], m_a[1], t.locate(2, x2)};
   return central ? t.central_slope(std::span<const AxisLocation>(where), 2)
                  : t.right_slope(std::span<const AxisLocation>(where), 2);
 }
 
 WingedBodyLongitudinal WingedBodyAero::longitudinal(double M, double a, const SurfaceDeflections& d) const {
-  MachAlpha ma;
-  ma.mach = M;
-  ma.alpha_rad = a;
+  Condition ma(M, a);
   return longitudinal(ma, d);
 }
 
-WingedBodyLongitudinal WingedBodyAero::longitudinal(MachAlpha& ma, const SurfaceDeflections& d) const {
+WingedBodyLongitudinal WingedBodyAero::longitudinal(Condition& ma, const SurfaceDeflections& d) const {
+  adopt(ma);
   // Eq. 24, 25, 28: basic + four elevons + body flap + speed brake.
   const std::array<double, 4> elevons{d.inner_left_elevon_rad, d.inner_right_elevon_rad, d.outer_left_elevon_rad,
                                       d.outer_right_elevon_rad};
@@ -280,13 +326,12 @@ WingedBodyLongitudinal WingedBodyAero::longitudinal(MachAlpha& ma, const Surface
 }
 
 WingedBodyLateral WingedBodyAero::lateral(double M, double a, double beta, const SurfaceDeflections& d) const {
-  MachAlpha ma;
-  ma.mach = M;
-  ma.alpha_rad = a;
+  Condition ma(M, a);
   return lateral(ma, beta, d);
 }
 
-WingedBodyLateral WingedBodyAero::lateral(MachAlpha& ma, double beta, const SurfaceDeflections& d) const {
+WingedBodyLateral WingedBodyAero::lateral(Condition& ma, double beta, const SurfaceDeflections& d) const {
+  adopt(ma);
   // Eq. 26, 29, 30 without the rate terms.
   const double sb = d.speed_brake_rad;
   const double de_mean =
@@ -315,11 +360,9 @@ WingedBodyLateral WingedBodyAero::lateral(MachAlpha& ma, double beta, const Surf
   return c;
 }
 
-WingedBodyAeroCoefficients WingedBodyAero::build_up(double M, double a, double beta, double p_hat, double q_hat,
+WingedBodyAeroCoefficients WingedBodyAero::build_up(Condition& ma, double beta, double p_hat, double q_hat,
                                                     double r_hat, const SurfaceDeflections& d) const {
-  MachAlpha ma;
-  ma.mach = M;
-  ma.alpha_rad = a;
+  const double M = ma.mach_;
   const WingedBodyLongitudinal lon = longitudinal(ma, d);
   const WingedBodyLateral lat = lateral(ma, beta, d);
   WingedBodyAeroCoefficients c;
@@ -340,22 +383,38 @@ WingedBodyAeroCoefficients WingedBodyAero::build_up(double M, double a, double b
 
 WingedBodyAeroCoefficients WingedBodyAero::coefficients(const AirData& air, const Eigen::Vector3d& omega_air_body_rad_s,
                                                         const SurfaceDeflections& deflections) const {
+  Condition ma(air.mach, air.alpha_rad);
+  return coefficients(ma, air, omega_air_body_rad_s, deflections);
+}
+
+WingedBodyAeroCoefficients WingedBodyAero::coefficients(Condition& ma, const AirData& air,
+                                                        const Eigen::Vector3d& omega_air_body_rad_s,
+                                                        const SurfaceDeflections& deflections) const {
+  adopt(ma);
   const double V = std::max(air.airspeed_m_s, p_.min_airspeed_m_s);
   const double b_2V = p_.reference_span_m / (2.0 * V);
   const double c_2V = p_.reference_chord_m / (2.0 * V);
-  return build_up(air.mach, air.alpha_rad, air.beta_rad, omega_air_body_rad_s.x() * b_2V,
-                  omega_air_body_rad_s.y() * c_2V, omega_air_body_rad_s.z() * b_2V, deflections);
+  return build_up(ma, air.beta_rad, omega_air_body_rad_s.x() * b_2V, omega_air_body_rad_s.y() * c_2V,
+                  omega_air_body_rad_s.z() * b_2V, deflections);
 }
 
 WingedBodyAeroResult WingedBodyAero::evaluate(const AirData& air, const Eigen::Vector3d& omega_air_body_rad_s,
                                               const SurfaceDeflections& deflections,
                                               const Eigen::Vector3d& cm_body_m) const {
+  Condition ma(air.mach, air.alpha_rad);
+  return evaluate(ma, air, omega_air_body_rad_s, deflections, cm_body_m);
+}
+
+WingedBodyAeroResult WingedBodyAero::evaluate(Condition& ma, const AirData& air,
+                                              const Eigen::Vector3d& omega_air_body_rad_s,
+                                              const SurfaceDeflections& deflections,
+                                              const Eigen::Vector3d& cm_body_m) const {
   WingedBodyAeroResult out;
-  const WingedBodyAeroCoefficients& c = out.coefficients = coefficients(air, omega_air_body_rad_s, deflections);
+  const WingedBodyAeroCoefficients& c = out.coefficients = coefficients(ma, air, omega_air_body_rad_s, deflections);
   const double qS = air.dynamic_pressure_Pa * p_.reference_area_m2;
   // Eq. 23: stability-axis force, then to body axes.
   const Eigen::Vector3d F_stability(-c.CD, c.CS, -c.CL);
-  const Eigen::Matrix3d C_body_from_stability = C_stability_from_body(air.alpha_rad).transpose();
+  const Eigen::Matrix3d C_body_from_stability = C_stability_from_body(ma.alpha_rad_).transpose();
   out.loads.F_body_N = qS * (C_body_from_stability * F_stability);
   // Eq. 28-30 about the MRC, then transferred to the CM.
   const Eigen::Vector3d M_mrc_body(qS * p_.reference_span_m * c.Cl, qS * p_.reference_chord_m * c.Cm,
@@ -366,7 +425,9 @@ WingedBodyAeroResult WingedBodyAero::evaluate(const AirData& air, const Eigen::V
 
 double WingedBodyAero::cm_about_cm(double mach, double alpha_rad, const SurfaceDeflections& d,
                                    const Eigen::Vector3d& cm_body_m, double* CL, double* CD) const {
-  const WingedBodyAeroCoefficients c = build_up(mach, alpha_rad, 0.0, 0.0, 0.0, 0.0, d);
+  Condition ma(mach, alpha_rad);
+  adopt(ma);
+  const WingedBodyAeroCoefficients c = build_up(ma, 0.0, 0.0, 0.0, 0.0, d);
   if (CL) *CL = c.CL;
   if (CD) *CD = c.CD;
   // Force coefficients in body axes (eq. 23 without q S) and their moment
@@ -376,7 +437,7 @@ double WingedBodyAero::cm_about_cm(double mach, double alpha_rad, const SurfaceD
   return c.Cm + arm_body_m.cross(CF_body).y() / p_.reference_chord_m;
 }
 
-WingedBodyLongitudinal WingedBodyAero::central_slopes(Group g, MachAlpha& ma, double delta) const {
+WingedBodyLongitudinal WingedBodyAero::central_slopes(Group g, Condition& ma, double delta) const {
   // Along the deflection axis (2), times the coefficients' dispersion
   // scales; a 0-D (constant) table has none.
   const WingedBodyAeroUncertainty& u = p_.uncertainty;
@@ -396,14 +457,13 @@ double WingedBodyAero::pitch_moment_slope_about_cm(double alpha_rad, const Winge
 PitchControlDerivatives WingedBodyAero::pitch_control_slopes(double mach, double alpha_rad,
                                                              const SurfaceDeflections& d,
                                                              const Eigen::Vector3d& cm_body_m) const {
-  MachAlpha ma;
-  ma.mach = mach;
-  ma.alpha_rad = alpha_rad;
+  Condition ma(mach, alpha_rad);
   return pitch_control_slopes(ma, d, cm_body_m);
 }
 
-PitchControlDerivatives WingedBodyAero::pitch_control_slopes(MachAlpha& ma, const SurfaceDeflections& d,
+PitchControlDerivatives WingedBodyAero::pitch_control_slopes(Condition& ma, const SurfaceDeflections& d,
                                                              const Eigen::Vector3d& cm_body_m) const {
+  adopt(ma);
   PitchControlDerivatives out;
   // All four elevons together: k_e times the sum of each panel's slope (one
   // look-up set when they share a deflection, as at zero).
@@ -421,9 +481,9 @@ PitchControlDerivatives WingedBodyAero::pitch_control_slopes(MachAlpha& ma, cons
   e.CL *= p_.elevon_panel_share;
   e.CD *= p_.elevon_panel_share;
   e.Cm *= p_.elevon_panel_share;
-  out.dCm_d_elevon_per_rad = pitch_moment_slope_about_cm(ma.alpha_rad, e, cm_body_m);
+  out.dCm_d_elevon_per_rad = pitch_moment_slope_about_cm(ma.alpha_rad_, e, cm_body_m);
   out.dCm_d_body_flap_per_rad =
-      pitch_moment_slope_about_cm(ma.alpha_rad, central_slopes(kBodyFlap, ma, d.body_flap_rad), cm_body_m);
+      pitch_moment_slope_about_cm(ma.alpha_rad_, central_slopes(kBodyFlap, ma, d.body_flap_rad), cm_body_m);
   return out;
 }
 
@@ -436,9 +496,12 @@ PitchControlDerivatives WingedBodyAero::pitch_control(double mach, double alpha_
 }
 
 SurfaceEffectiveness WingedBodyAero::surface_effectiveness(double mach, double alpha_rad) const {
-  MachAlpha ma;
-  ma.mach = mach;
-  ma.alpha_rad = alpha_rad;
+  Condition ma(mach, alpha_rad);
+  return surface_effectiveness(ma);
+}
+
+SurfaceEffectiveness WingedBodyAero::surface_effectiveness(Condition& ma) const {
+  adopt(ma);
   SurfaceEffectiveness e;
   const WingedBodyAeroUncertainty& u = p_.uncertainty;
   e.dCl_d_aileron_per_rad = u.Cl.scale * lookup_one(kAileron, 2, ma, 0.0);

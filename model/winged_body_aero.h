@@ -73,9 +73,20 @@
 //
 // Pure: every method is const, allocation-free and depends only on its
 // arguments; the piecewise-linear tables are continuous, so there is no
-// discrete mode and no event function.
+// discrete mode and no event function. The methods taking a Condition write
+// into it (its located Mach and alpha and its last look-ups) and nothing
+// else.
+//
+// Cost (callgrind, README Performance): the build-up is about 120 3-D table
+// look-ups per model evaluation of the mission (the loads, the trim moment
+// at zero deflections, L/D at the scheduled alpha, the control derivatives).
+// Mach and alpha are located once per grid and Condition; the tables with
+// the deflection axis held at 0 are built at construction (TableSlice), so
+// a look-up at zero deflection is a 2-D blend with the same arithmetic.
 
 #include <array>
+#include <cstdint>
+#include <optional>
 
 #include <Eigen/Dense>
 
@@ -197,7 +208,43 @@ struct PitchControlDerivatives {
 };
 
 class WingedBodyAero {
+  /// The tables of one data file, looked up together (winged_body_aero.cpp):
+  /// CL, CD, Cm of a longitudinal set, CY, Cn, Cl of a lateral one, Cmq alone.
+  enum Group : std::size_t {
+    kBasic, kElevon, kBodyFlap, kSpeedBrake, kLateralBasic, kLateralElevon, kLateralSpeedBrake, kAileron, kRudder,
+    kPitchDamping, kGroupCount
+  };
+
  public:
+  /// One flight condition (Mach, alpha) shared by several calls: the
+  /// locations of Mach and alpha on each table grid and the last look-up of
+  /// each data file (with its deflection), each done on first use, so that
+  /// calls at one condition (the loads, the trim at zero deflections, the
+  /// control derivatives) do not repeat them. Calls taking a Condition
+  /// return bit for bit what their (mach, alpha) versions return. It is
+  /// written by the calls: one per condition and thread (used with another
+  /// model, it forgets what it held).
+  class Condition {
+   public:
+    Condition(double mach, double alpha_rad) : mach_(mach), alpha_rad_(alpha_rad) {}
+    double mach() const { return mach_; }
+    double alpha_rad() const { return alpha_rad_; }
+
+   private:
+    friend class WingedBodyAero;
+    /// A group's tables at one deflection (its bits: -0 and +0 are kept apart).
+    struct Memo {
+      std::uint64_t x2_bits = 0;
+      bool valid = false;
+      std::array<double, 3> values{};
+    };
+    double mach_ = 0.0, alpha_rad_ = 0.0;
+    const WingedBodyAero* model_ = nullptr;  ///< whose tables where_ and memo_ hold (reset on another model)
+    std::array<std::array<AxisLocation, 2>, kGroupCount> where_{};
+    std::array<bool, kGroupCount> found_{};
+    std::array<Memo, kGroupCount> memo_{};
+  };
+
   /// Validates the parameters and every table's axes; throws
   /// std::invalid_argument naming the table or parameter.
   explicit WingedBodyAero(WingedBodyAeroParameters parameters);
@@ -231,48 +278,52 @@ class WingedBodyAero {
   /// Eq. 26, 29, 30 without the p and r terms.
   WingedBodyLateral lateral(double mach, double alpha_rad, double beta_rad, const SurfaceDeflections& d) const;
 
+  /// The same at a shared Condition: its Mach and alpha (evaluate() takes
+  /// only beta, airspeed and dynamic pressure from air).
+  WingedBodyAeroResult evaluate(Condition& at, const AirData& air, const Eigen::Vector3d& omega_air_body_rad_s,
+                                const SurfaceDeflections& deflections, const Eigen::Vector3d& cm_body_m) const;
+  WingedBodyLongitudinal longitudinal(Condition& at, const SurfaceDeflections& d) const;
+  WingedBodyLateral lateral(Condition& at, double beta_rad, const SurfaceDeflections& d) const;
+  PitchControlDerivatives pitch_control_slopes(Condition& at, const SurfaceDeflections& deflections,
+                                               const Eigen::Vector3d& cm_body_m) const;
+  SurfaceEffectiveness surface_effectiveness(Condition& at) const;
+
   const WingedBodyAeroParameters& parameters() const { return p_; }
 
  private:
-  /// The tables of one data file, looked up together (winged_body_aero.cpp):
-  /// CL, CD, Cm of a longitudinal set, CY, Cn, Cl of a lateral one, Cmq alone.
-  enum Group : std::size_t {
-    kBasic, kElevon, kBodyFlap, kSpeedBrake, kLateralBasic, kLateralElevon, kLateralSpeedBrake, kAileron, kRudder,
-    kPitchDamping, kGroupCount
-  };
-  /// The (mach, alpha) locations of one query on every group's grid, each
-  /// found on first use (mach_alpha()).
-  struct MachAlpha {
-    double mach = 0.0, alpha_rad = 0.0;
-    std::array<std::array<AxisLocation, 2>, kGroupCount> where{};
-    std::array<bool, kGroupCount> found{};
-  };
   /// Look-up sharing, fixed at construction: the group whose (mach, alpha)
-  /// axes a group shares (itself if none before it), and which of its
-  /// tables can use its located coordinates (same axes as its first table).
+  /// axes a group shares (itself if none before it), which of its tables can
+  /// use its located coordinates (same axes as its first table), and those
+  /// tables with the deflection axis held at 0 (TableSlice: the trim, L/D
+  /// and control derivatives are all at zero deflections).
   struct LookupPlan {
     std::array<std::size_t, kGroupCount> family{};
     std::array<std::array<bool, 3>, kGroupCount> located{};
+    std::array<std::array<std::optional<TableSlice>, 3>, kGroupCount> at_zero{};
+    /// Every located table of the group has its slice at zero.
+    std::array<bool, kGroupCount> all_at_zero{};
   };
   std::array<const Table*, 3> group_tables(Group g) const;
   void plan_lookups();
-  const std::array<AxisLocation, 2>& mach_alpha(MachAlpha& ma, Group g) const;
+  /// The slices at 0 of group g's located tables (LookupPlan::at_zero).
+  void plan_zero_slices(Group g);
+  /// Makes `ma` hold this model's locations and look-ups (Condition::model_).
+  void adopt(Condition& ma) const;
+  const std::array<AxisLocation, 2>& mach_alpha(Condition& ma, Group g) const;
   /// Table c of group g at (mach, alpha[, x2]).
-  double lookup_one(Group g, std::size_t c, MachAlpha& ma, double x2) const;
+  double lookup_one(Group g, std::size_t c, Condition& ma, double x2) const;
   /// The group's tables at (mach, alpha[, x2]); a missing (null) table gives 0.
-  std::array<double, 3> lookup_group(Group g, MachAlpha& ma, double x2) const;
+  std::array<double, 3> lookup_group(Group g, Condition& ma, double x2) const;
   /// Slope of table c of group g along its axis 2 at (mach, alpha, x2): central or from the right.
-  double slope_one(Group g, std::size_t c, MachAlpha& ma, double x2, bool central) const;
+  double slope_one(Group g, std::size_t c, Condition& ma, double x2, bool central) const;
   /// Central slopes along the deflection axis of a longitudinal group (times the dispersion scales).
-  WingedBodyLongitudinal central_slopes(Group g, MachAlpha& ma, double delta) const;
-  WingedBodyLongitudinal longitudinal(MachAlpha& ma, const SurfaceDeflections& d) const;
-  WingedBodyLateral lateral(MachAlpha& ma, double beta_rad, const SurfaceDeflections& d) const;
-  PitchControlDerivatives pitch_control_slopes(MachAlpha& ma, const SurfaceDeflections& d,
-                                               const Eigen::Vector3d& cm_body_m) const;
+  WingedBodyLongitudinal central_slopes(Group g, Condition& ma, double delta) const;
 
   /// Coefficients with the rates already normalised (p b/2V, q c/2V, r b/2V).
-  WingedBodyAeroCoefficients build_up(double mach, double alpha_rad, double beta_rad, double p_hat,
-                                      double q_hat, double r_hat, const SurfaceDeflections& d) const;
+  WingedBodyAeroCoefficients build_up(Condition& ma, double beta_rad, double p_hat, double q_hat, double r_hat,
+                                      const SurfaceDeflections& d) const;
+  WingedBodyAeroCoefficients coefficients(Condition& ma, const AirData& air, const Eigen::Vector3d& omega_air_body_rad_s,
+                                          const SurfaceDeflections& deflections) const;
   /// d(Cm about the CM)/d(delta) from the slopes of CL, CD, Cm about the MRC.
   double pitch_moment_slope_about_cm(double alpha_rad, const WingedBodyLongitudinal& slope,
                                      const Eigen::Vector3d& cm_body_m) const;

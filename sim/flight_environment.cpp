@@ -15,7 +15,7 @@ FlightEnvironment::FlightEnvironment(const SimConfig& config)
       omega_earth_eci_(0.0, 0.0, config.earth.rotation_rate_rad_s),
       fault_(config.fault) {}
 
-bool FlightEnvironment::evaluate(FlightSignals& s) const {
+bool FlightEnvironment::evaluate(FlightSignals& s, EulerAngles angles) const {
   const double t = s.t;
   // Earth rotation (eq. 14) and geodetic position (eq. 12-13).
   s.C_ecef_from_eci = Ellipsoid::C_ecef_from_eci(earth_.rotation_rate_rad_s * t);
@@ -26,7 +26,7 @@ bool FlightEnvironment::evaluate(FlightSignals& s) const {
   s.C_body_from_eci = dcm_b_from_a(s.q_eci_to_body);
   const Eigen::Matrix3d C_ned_from_eci = s.C_ned_from_ecef * s.C_ecef_from_eci;
   s.C_body_from_ned = s.C_body_from_eci * C_ned_from_eci.transpose();
-  s.euler_ned = euler321_from_dcm(s.C_body_from_ned);
+  if (angles == EulerAngles::kCompute) s.euler_ned = euler321_from_dcm(s.C_body_from_ned);
 
   // Earth-relative velocity (section 3.4).
   s.v_rel_eci = s.v_eci - omega_earth_eci_.cross(s.r_eci);

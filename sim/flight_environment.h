@@ -30,8 +30,9 @@ class FlightEnvironment {
   /// Fills the frame, position, Earth-relative velocity, atmosphere, wind,
   /// air-data and gravity fields of s from its state fields (t, r_eci,
   /// v_eci, q_eci_to_body, omega_body). Returns false if the position is
-  /// within 1 km of the Earth's centre (no geodetic solution).
-  bool evaluate(FlightSignals& s) const;
+  /// within 1 km of the Earth's centre (no geodetic solution). With
+  /// EulerAngles::kSkip euler_ned is left as it was (only the output reads it).
+  bool evaluate(FlightSignals& s, EulerAngles angles = EulerAngles::kCompute) const;
 
   /// Sets the attitude of s (q_eci_to_body and the frames, Euler angles,
   /// air-relative velocity and air data that depend on it) after evaluate():

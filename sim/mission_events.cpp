@@ -39,8 +39,9 @@ void mission_event_functions(const MissionEventModels& m, const MissionMode& mod
   set(MissionEvent::kBoosterImpact, s.booster_altitude_m);
   g[kLiftoffAeroSwitchEvent] =
       m.liftoff_aero.switch_g(s.time_since_liftoff_s, f.geodetic.altitude_m - m.pad_altitude_m);
+  // From the heading error the evaluation's guidance command already holds.
   g[kBankReversalEvent] =
-      stack_attached(mode.phase) ? 1.0 : m.descent_guidance.g_bank_reversal(s.descent_inputs, mode.bank_side);
+      stack_attached(mode.phase) ? 1.0 : m.descent_guidance.g_bank_reversal(s.descent_command, mode.bank_side);
 }
 
 bool mission_event_active(const MissionMode& mode, std::size_t i) {

@@ -36,7 +36,8 @@ struct MissionEventModels {
 /// Names and directions of the kMissionEventsWithSwitches events.
 std::vector<EventSpec> mission_event_specs_with_switches();
 
-/// g-functions of events 0 .. kMissionEventsWithSwitches - 1 from one evaluation's signals.
+/// g-functions of events 0 .. kMissionEventsWithSwitches - 1 from one evaluation's signals
+/// (after separation s.descent_command must be the guidance command of s.descent_inputs).
 void mission_event_functions(const MissionEventModels& m, const MissionMode& mode, double t, const MissionSignals& s,
                              std::span<double> g);
 

@@ -43,11 +43,15 @@ StackLoads MissionLoads::stack(AscentAeroMode mode, const AirData& air, const Ei
   SurfaceDeflections roll_only;
   roll_only.outer_left_elevon_rad = d.outer_elevon_left_rad;
   roll_only.outer_right_elevon_rad = d.outer_elevon_right_rad;
-  // (Exactly zero with both outer elevons at zero: the table look-ups are skipped.)
-  const double dCl = (d.outer_elevon_left_rad == 0.0 && d.outer_elevon_right_rad == 0.0)
-                         ? 0.0
-                         : winged_body_.lateral(air.mach, air.alpha_rad, air.beta_rad, roll_only).Cl -
-                               winged_body_.lateral(air.mach, air.alpha_rad, air.beta_rad, SurfaceDeflections{}).Cl;
+  // (Exactly zero with both outer elevons at zero: the table look-ups are
+  // skipped.) The two build-ups share one condition: the sideslip, speed-brake
+  // and rudder look-ups are the same in both.
+  double dCl = 0.0;
+  if (!(d.outer_elevon_left_rad == 0.0 && d.outer_elevon_right_rad == 0.0)) {
+    WingedBodyAero::Condition at(air.mach, air.alpha_rad);
+    const double Cl_rolled = winged_body_.lateral(at, air.beta_rad, roll_only).Cl;
+    dCl = Cl_rolled - winged_body_.lateral(at, air.beta_rad, SurfaceDeflections{}).Cl;
+  }
   const double RM = qbar * wb.reference_area_m2 * wb.reference_span_m * dCl;
   StackLoads out;
   out.total = ascent_aero_loads(mode, liftoff_, small_alpha_, air, cm, RM);
@@ -85,27 +89,44 @@ AeroLoads MissionLoads::winged_body_symmetric(const AirData& air, const SurfaceC
   return out;
 }
 
+WingedBodyFlightLoads MissionLoads::winged_body_flight(const AirData& air, const Eigen::Vector3d& omega_air_body,
+                                                      const SurfaceCommands& d, const Eigen::Vector3d& cm) const {
+  WingedBodyAero::Condition at(air.mach, air.alpha_rad);
+  WingedBodyFlightLoads out;
+  out.loads = winged_body_.evaluate(at, air, omega_air_body, aero_deflections(d), cm).loads;
+  out.loads_at_zero_deflections = winged_body_.evaluate(at, air, omega_air_body, SurfaceDeflections{}, cm).loads;
+  winged_body_effectiveness(at, air, cm, false, out.effectiveness);
+  return out;
+}
+
 ControlEffectiveness MissionLoads::effectiveness(bool stacked, const AirData& air, const Eigen::Vector3d& cm,
                                                  double thrust_N, double nozzle_arm_x_m) const {
-  const WingedBodyAeroParameters& wb = winged_body_.parameters();
-  const double qbar = air.dynamic_pressure_Pa;
-  const double qS = qbar * wb.reference_area_m2;
   ControlEffectiveness E;
-  // Surface effectiveness: derivatives of the aero build-up at zero
-  // deflections, from the tables' slopes (model/winged_body_aero.h).
-  const SurfaceEffectiveness s = winged_body_.surface_effectiveness(air.mach, air.alpha_rad);
-  // Outer elevons differentially (left +x, right -x): da = w_outer x.
-  E.outer_elevon_roll = qS * wb.reference_span_m * wb.aileron_weight_outer * s.dCl_d_aileron_per_rad;
+  WingedBodyAero::Condition at(air.mach, air.alpha_rad);
+  winged_body_effectiveness(at, air, cm, stacked, E);
   if (stacked) {
+    const double qbar = air.dynamic_pressure_Pa;
     const double N_delta = qbar * mission_.fins.area_m2 * mission_.fins.normal_force_slope_per_rad;
     const double lever = mission_.fins.station_m - cm.x();
     E.fin_pitch = 2.0 * lever * N_delta;
     E.fin_yaw = 2.0 * lever * N_delta;
     E.sitvc_pitch = -thrust_N * nozzle_arm_x_m;
     E.sitvc_yaw = E.sitvc_pitch;
-  } else {
-    const PitchControlDerivatives pc =
-        winged_body_.pitch_control_slopes(air.mach, air.alpha_rad, SurfaceDeflections{}, cm);
+  }
+  return E;
+}
+
+void MissionLoads::winged_body_effectiveness(WingedBodyAero::Condition& at, const AirData& air,
+                                             const Eigen::Vector3d& cm, bool stacked, ControlEffectiveness& E) const {
+  const WingedBodyAeroParameters& wb = winged_body_.parameters();
+  const double qS = air.dynamic_pressure_Pa * wb.reference_area_m2;
+  // Surface effectiveness: derivatives of the aero build-up at zero
+  // deflections, from the tables' slopes (model/winged_body_aero.h).
+  const SurfaceEffectiveness s = winged_body_.surface_effectiveness(at);
+  // Outer elevons differentially (left +x, right -x): da = w_outer x.
+  E.outer_elevon_roll = qS * wb.reference_span_m * wb.aileron_weight_outer * s.dCl_d_aileron_per_rad;
+  if (!stacked) {
+    const PitchControlDerivatives pc = winged_body_.pitch_control_slopes(at, SurfaceDeflections{}, cm);
     E.body_flap_pitch = qS * wb.reference_chord_m * pc.dCm_d_body_flap_per_rad;
     // pc.dCm_d_elevon is for all four elevons together: half for each pair.
     E.inner_elevon_pitch = 0.5 * qS * wb.reference_chord_m * pc.dCm_d_elevon_per_rad;
@@ -115,7 +136,6 @@ ControlEffectiveness MissionLoads::effectiveness(bool stacked, const AirData& ai
     // Both rudders trailing edge right by x (+) = aero trailing edge left -x: dr = -2 k_r x.
     E.rudder_yaw = qS * wb.reference_span_m * -2.0 * wb.rudder_share * s.dCn_d_rudder_per_rad;
   }
-  return E;
 }
 
 }  // namespace rlvsim

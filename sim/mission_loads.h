@@ -42,6 +42,14 @@ struct StackLoads {
   AeroLoads fins;   ///< [N, N m] the fin-tip forces alone
 };
 
+/// What the descent needs of the winged body at one flight condition
+/// (MissionLoads::winged_body_flight).
+struct WingedBodyFlightLoads {
+  AeroLoads loads;                    ///< [N, N m] at the deflections, about the CM (winged_body())
+  AeroLoads loads_at_zero_deflections;  ///< [N, N m] all surfaces at 0 (the trim feedforward's moment)
+  ControlEffectiveness effectiveness;   ///< effectiveness(false, ...)
+};
+
 class MissionLoads {
  public:
   /// Keeps references: the models and the config outlive this object (members of the same system).
@@ -76,6 +84,14 @@ class MissionLoads {
   /// inner passes (sim/point_mass_mission.h).
   AeroLoads winged_body_symmetric(const AirData& air, const SurfaceCommands& d, const Eigen::Vector3d& cm_body_m) const;
 
+  /// winged_body(air, omega, d, cm), WingedBodyAero::evaluate(air, omega,
+  /// SurfaceDeflections{}, cm).loads and effectiveness(false, air, cm, ...),
+  /// bit for bit, at one WingedBodyAero::Condition: the Mach and alpha
+  /// locations and the look-ups the three share (basic and sideslip data,
+  /// the zero-deflection increments when d is zero) are done once.
+  WingedBodyFlightLoads winged_body_flight(const AirData& air, const Eigen::Vector3d& omega_air_body,
+                                           const SurfaceCommands& d, const Eigen::Vector3d& cm_body_m) const;
+
   /// Control effectiveness at this flight condition. Stack: thrust_N [N] of a
   /// burning motor (0 after burnout) and nozzle_arm_x_m [m], x of the nozzle
   /// from the CM in body axes (< 0: behind).
@@ -86,6 +102,10 @@ class MissionLoads {
   const MissionConfig& mission_;
   const AscentAero& small_alpha_;
   const LiftoffNodalAero& liftoff_;
+  /// The winged-body surface effectiveness at zero deflections (the part of effectiveness() it computes).
+  void winged_body_effectiveness(WingedBodyAero::Condition& at, const AirData& air, const Eigen::Vector3d& cm_body_m,
+                                 bool stacked, ControlEffectiveness& E) const;
+
   const WingedBodyAero& winged_body_;
 };
 

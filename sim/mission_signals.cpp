@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "model/trajectory_geometry.h"
 
@@ -10,6 +12,15 @@ namespace rlvsim {
 namespace {
 constexpr double kStandardGravity = 9.80665;  // [m/s^2] g0 (3rd CGPM), for load factors
 }  // namespace
+
+void ActuatorValues::assign(std::size_t n, double v) {
+  if (n > kCapacity) {
+    throw std::length_error("ActuatorValues: " + std::to_string(n) + " actuators, at most " +
+                            std::to_string(kCapacity));
+  }
+  std::fill(values_.begin(), values_.begin() + n, v);
+  size_ = n;
+}
 
 Eigen::Vector3d booster_acceleration_eci(const FlightEnvironment& environment, const BoosterBodyParameters& booster,
                                          double booster_mass_kg, const MissionSignals& s) {
@@ -32,17 +43,13 @@ void MissionOutputSignals::derive(std::span<const double> y, MissionSignals& s) 
   s.heat_load_J_m2 = heating_.heat_load_J_m2(y);
   const double alpha_total = std::atan2(std::hypot(f.v_air_body.y(), f.v_air_body.z()), f.v_air_body.x());
   s.q_alpha_Pa_rad = f.air.dynamic_pressure_Pa * alpha_total;
-  const auto range = [&](double latitude_rad, double longitude_rad) {
-    return ground_range(launch_point_.latitude_rad, launch_point_.longitude_rad, launch_azimuth_rad_,
-                        latitude_rad, longitude_rad, environment_.earth().equatorial_radius_m);
-  };
-  const GroundRange gr = range(f.geodetic.latitude_rad, f.geodetic.longitude_rad);
+  const GroundRange gr = track_.range(f.geodetic.latitude_rad, f.geodetic.longitude_rad);
   s.downrange_m = gr.downrange_m;
   s.crossrange_m = gr.crossrange_m;
   s.flight_path_angle_rad = flight_path_angle(f.v_ned);
   s.bank_angle_rad = bank_angle(f.C_body_from_ned, f.air.alpha_rad, f.air.beta_rad);
   if (stack_attached(s.phase)) locate_booster(s);  // evaluate() locates it once it flies alone
-  s.booster_downrange_m = range(s.booster_geodetic.latitude_rad, s.booster_geodetic.longitude_rad).downrange_m;
+  s.booster_downrange_m = track_.range(s.booster_geodetic.latitude_rad, s.booster_geodetic.longitude_rad).downrange_m;
 }
 
 /// The mission's output signals: the core set, then the mission's, then two

@@ -8,6 +8,7 @@
 // layout; the point mass leaves out what has no meaning without rotational
 // dynamics (body rates, moments, sensed attitude, actuator states).
 
+#include <array>
 #include <span>
 #include <string>
 #include <vector>
@@ -22,6 +23,7 @@
 #include "model/ins.h"
 #include "model/mass_properties.h"
 #include "model/solid_motor.h"
+#include "model/trajectory_geometry.h"
 #include "sim/core_signals.h"
 #include "sim/flight_environment.h"
 #include "sim/flight_signals.h"
@@ -29,6 +31,25 @@
 #include "sim/mission_phases.h"
 
 namespace rlvsim {
+
+/// One value per actuator of the bank, held in place: an evaluation (one per
+/// right-hand side, root function and output row) allocates nothing.
+class ActuatorValues {
+ public:
+  /// The mission's bank has 13 actuators; MissionSystem rejects a config with more than this.
+  static constexpr std::size_t kCapacity = 32;
+
+  /// n values v; std::length_error beyond kCapacity.
+  void assign(std::size_t n, double v);
+  std::size_t size() const { return size_; }
+  double& operator[](std::size_t k) { return values_[k]; }
+  double operator[](std::size_t k) const { return values_[k]; }
+  operator std::span<const double>() const { return {values_.data(), size_}; }
+
+ private:
+  std::array<double, kCapacity> values_{};
+  std::size_t size_ = 0;
+};
 
 /// Everything one evaluation derives, for the derivatives and the output.
 struct MissionSignals {
@@ -39,13 +60,14 @@ struct MissionSignals {
   SolidMotorOutput motor;
   InsOutput ins;
   Eigen::Matrix3d C_cmd_body_from_eci = Eigen::Matrix3d::Identity();
-  DescentGuidanceInputs descent_inputs;  ///< what the descent guidance saw (winged body)
+  DescentGuidanceInputs descent_inputs;    ///< what the descent guidance saw (winged body)
+  DescentGuidanceCommand descent_command;  ///< what it commanded (the bank-reversal g reads its heading error)
   double alpha_cmd_rad = 0.0, bank_cmd_rad = 0.0;
   Eigen::Vector3d omega_cmd_body = Eigen::Vector3d::Zero();  ///< [rad/s] commanded body rate (ascent programme)
   AutopilotOutput autopilot;
   ControlAllocationOutput allocation;
-  std::vector<double> actuator_command_rad;
-  std::vector<double> actuator_position_rad;
+  ActuatorValues actuator_command_rad;
+  ActuatorValues actuator_position_rad;
   Eigen::Vector3d F_fins_body = Eigen::Vector3d::Zero(), M_fins_body = Eigen::Vector3d::Zero();
   Eigen::Vector3d M_rcs_body = Eigen::Vector3d::Zero();
   Eigen::Vector3d trim_moment_body_N_m = Eigen::Vector3d::Zero();  ///< [N m] feedforward of the winged body
@@ -82,7 +104,8 @@ class MissionOutputSignals {
   MissionOutputSignals(const FlightEnvironment& environment, const StagnationHeating& heating,
                        Ellipsoid::Geodetic launch_point, double launch_azimuth_rad)
       : environment_(environment), heating_(heating), launch_point_(launch_point),
-        launch_azimuth_rad_(launch_azimuth_rad) {}
+        track_(launch_point.latitude_rad, launch_point.longitude_rad, launch_azimuth_rad,
+               environment.earth().equatorial_radius_m) {}
 
   /// Geodetic position of the booster from s.booster_r_eci.
   void locate_booster(MissionSignals& s) const;
@@ -94,7 +117,7 @@ class MissionOutputSignals {
   const FlightEnvironment& environment_;
   const StagnationHeating& heating_;
   Ellipsoid::Geodetic launch_point_;
-  double launch_azimuth_rad_;
+  GroundTrack track_;  ///< downrange and crossrange from the launch point along the launch azimuth
 };
 
 /// [m/s^2] the spent booster's acceleration in ECI after separation (3-DOF,

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "model/rigid_body.h"
@@ -64,6 +66,11 @@ MissionSystem::MissionSystem(const SimConfig& config)
       throw std::runtime_error("config error: /mission/actuators: the mission needs an actuator named \"" + name + "\"");
     }
   };
+  if (actuators_.size() > ActuatorValues::kCapacity) {
+    throw std::runtime_error("config error: /mission/actuators: " + std::to_string(actuators_.size()) +
+                             " actuators, the mission holds at most " + std::to_string(ActuatorValues::kCapacity) +
+                             " (sim/mission_signals.h ActuatorValues)");
+  }
   for (int k = 0; k < 4; ++k) fin_[k] = index("fin_" + std::to_string(k + 1));
   sitvc_pitch_ = index("sitvc_pitch");
   sitvc_yaw_ = index("sitvc_yaw");
@@ -117,18 +124,19 @@ DescentGuidanceInputs MissionSystem::descent_inputs(const MissionSignals& s) con
   return in;
 }
 
-RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSignals& s,
-                                  std::span<double> ydot) const {
+RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSignals& s, std::span<double> ydot,
+                                  Evaluation what) const {
   FlightSignals& f = s.flight;
   s.phase = mode_.phase;
   const bool stacked = stack_attached(mode_.phase);
   const bool on_pad = mode_.phase == MissionPhase::kOnPad;
   const bool landed = mode_.phase == MissionPhase::kLanded;
   s.time_since_liftoff_s = on_pad ? 0.0 : t - mode_.t_liftoff_s;
+  const EulerAngles angles = what == Evaluation::kOutput ? EulerAngles::kCompute : EulerAngles::kSkip;
 
   // 1. Rigid-body state and environment.
   const Quaternion q_raw = read_rigid_body_state(rigid_, t, y, f);
-  if (!environment_.evaluate(f)) return RhsStatus::kFatal;
+  if (!environment_.evaluate(f, angles)) return RhsStatus::kFatal;
   const Eigen::Matrix3d C_ned_from_eci = f.C_ned_from_ecef * f.C_ecef_from_eci;
   const double qbar = f.air.dynamic_pressure_Pa;
 
@@ -137,12 +145,11 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
   const Eigen::Vector3d& cm = s.mass_properties.cm_body_m;
 
   // 3. Sensors (rates and attitude from the INS states; no algebraic loop).
-  s.ins = ins_.sensed(t, y, f.specific_force_body, C_ned_from_eci);
-  const Eigen::Matrix3d C_sensed_body_from_eci = dcm_b_from_a(s.ins.q_eci_to_body);
+  s.ins = ins_.sensed(t, y, f.specific_force_body, C_ned_from_eci, angles);
 
   // 4. Propulsion and loads, all from the state (achieved deflections are
   //    actuator states), so the control laws below see this instant's loads.
-  s.actuator_position_rad.resize(actuators_.size());
+  s.actuator_position_rad.assign(actuators_.size(), 0.0);
   for (std::size_t k = 0; k < actuators_.size(); ++k) s.actuator_position_rad[k] = actuators_.position(k, y);
   const auto pos = [&](std::size_t k) { return s.actuator_position_rad[k]; };
   SurfaceCommands achieved;
@@ -175,17 +182,30 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
   }
 
   s.speed_brake_flare_rad = MissionLoads::speed_brake_flare_rad(achieved);
-  if (stacked) {
+  // Rates relative to the air, for the winged body's loads and its trim feedforward.
+  std::optional<WingedBodyFlightLoads> winged_body_flight;  // after separation
+  Eigen::Vector3d omega_air_body = Eigen::Vector3d::Zero();
+  if (!stacked) omega_air_body = f.omega_body - f.C_body_from_eci * environment_.omega_earth_eci();
+  if (stacked && what == Evaluation::kEvents) {
+    // No g-function and no command reads these (Evaluation::kEvents).
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    f.F_aero_body.setConstant(kNaN);
+    f.M_aero_cm_body.setConstant(kNaN);
+    s.F_fins_body.setConstant(kNaN);
+    s.M_fins_body.setConstant(kNaN);
+  } else if (stacked) {
     const StackLoads a = loads_.stack(mode_.ascent_aero, f.air, cm, achieved);
     f.F_aero_body = a.total.F_body_N;
     f.M_aero_cm_body = a.total.M_cm_body_Nm;
     s.F_fins_body = a.fins.F_body_N;
     s.M_fins_body = a.fins.M_cm_body_Nm;
   } else {
-    const Eigen::Vector3d omega_air_body = f.omega_body - f.C_body_from_eci * environment_.omega_earth_eci();
-    const AeroLoads r = loads_.winged_body(f.air, omega_air_body, achieved, cm);
-    f.F_aero_body = r.F_body_N;
-    f.M_aero_cm_body = r.M_cm_body_Nm;
+    // The loads at the achieved deflections, at zero deflections (the trim
+    // feedforward, step 7) and the control effectiveness from one set of
+    // Mach/alpha look-ups (MissionLoads::winged_body_flight).
+    winged_body_flight = loads_.winged_body_flight(f.air, omega_air_body, achieved, cm);
+    f.F_aero_body = winged_body_flight->loads.F_body_N;
+    f.M_aero_cm_body = winged_body_flight->loads.M_cm_body_Nm;
   }
   if (config_.fault && t >= config_.fault->time_s && config_.fault->signal == "aero_force") {
     f.F_aero_body.setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -214,7 +234,8 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
     }
   } else {
     s.descent_inputs = descent_inputs(s);
-    const DescentGuidanceCommand cmd = descent_guidance_.command(s.descent_inputs, mode_.bank_side);
+    s.descent_command = descent_guidance_.command(s.descent_inputs, mode_.bank_side);
+    const DescentGuidanceCommand& cmd = s.descent_command;
     s.alpha_cmd_rad = cmd.alpha_rad;
     s.bank_cmd_rad = cmd.bank_rad;
     s.C_cmd_body_from_eci = cmd.C_body_from_ned * C_ned_from_eci;
@@ -223,7 +244,7 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
   // 6. Autopilot.
   AutopilotInputs ap;
   ap.C_cmd_from_ref = s.C_cmd_body_from_eci;
-  ap.C_body_from_ref = C_sensed_body_from_eci;
+  ap.C_body_from_ref = s.ins.C_body_from_eci;
   ap.omega_body_rad_s = s.ins.omega_body;
   ap.omega_cmd_body_rad_s = s.omega_cmd_body;
   ap.dynamic_pressure_Pa = qbar;
@@ -239,8 +260,7 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
   // statically unstable moment at the flown alpha (eq. 20-22), which would
   // otherwise make the attitude lag the steering programme.
   if (!stacked) {
-    const Eigen::Vector3d omega_air = f.omega_body - f.C_body_from_eci * environment_.omega_earth_eci();
-    s.trim_moment_body_N_m = -winged_body_aero_.evaluate(f.air, omega_air, SurfaceDeflections{}, cm).loads.M_cm_body_Nm;
+    s.trim_moment_body_N_m = -winged_body_flight->loads_at_zero_deflections.M_cm_body_Nm;
   } else if (!on_pad) {
     s.trim_moment_body_N_m = -loads_.stack(mode_.ascent_aero, f.air, cm, SurfaceCommands{}).total.M_cm_body_Nm;
   }
@@ -248,8 +268,10 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
   ci.dynamic_pressure_Pa = qbar;
   ci.mach = f.air.mach;
   ci.alpha_rad = f.air.alpha_rad;
-  ci.effectiveness = loads_.effectiveness(stacked, f.air, cm, mode_.phase == MissionPhase::kCoast ? 0.0 : s.motor.thrust_N,
-                                          s.motor.r_nozzle_from_cm_body_m.x());
+  ci.effectiveness = stacked ? loads_.effectiveness(true, f.air, cm,
+                                                    mode_.phase == MissionPhase::kCoast ? 0.0 : s.motor.thrust_N,
+                                                    s.motor.r_nozzle_from_cm_body_m.x())
+                             : winged_body_flight->effectiveness;
   s.allocation = allocation_.allocate(ci, mode_.control);
   const SurfaceCommands& cmd = s.allocation.deflections;
   s.actuator_command_rad.assign(actuators_.size(), 0.0);
@@ -309,12 +331,12 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
 
 RhsStatus MissionSystem::rhs(double t, std::span<const double> y, std::span<double> ydot) const {
   MissionSignals s;
-  return evaluate(t, y, s, ydot);
+  return evaluate(t, y, s, ydot, Evaluation::kDerivatives);
 }
 
 void MissionSystem::event_functions(double t, std::span<const double> y, std::span<double> g) const {
   MissionSignals s;
-  evaluate(t, y, s, {});
+  evaluate(t, y, s, {}, Evaluation::kEvents);
   const MissionEventModels models{config_,         ascent_guidance_, motor_,
                                   liftoff_aero_,   descent_guidance_, allocation_,
                                   output_signals_.launch_point().altitude_m};

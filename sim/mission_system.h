@@ -32,6 +32,9 @@
 //   8. actuator dynamics (second order with rate and position limits)
 //   9. derivatives: eq. 8, 11, 27; mass flow; heat load; INS; actuators;
 //      booster 3-DOF after separation
+// What each caller needs of it (Evaluation): the right-hand side all but the
+// output-only Euler angles, the root functions in addition none of the
+// stack's aero loads at the achieved deflections, the output rows everything.
 // On the pad the vehicle is held down (it moves with the Earth) until the
 // thrust exceeds the weight: the motor's thrust builds up over
 // ignition_rise_time (a smoothstep), which the lift-off event locates.
@@ -91,8 +94,24 @@ class MissionSystem : public RecordableSystem {
   /// loads and output models refer to this system's, which never change.
   std::unique_ptr<const RecordableSystem> snapshot() const override;
 
-  /// Evaluates every signal, and the derivatives if ydot is not empty.
-  RhsStatus evaluate(double t, std::span<const double> y, MissionSignals& s, std::span<double> ydot) const;
+  /// What an evaluation fills in of MissionSignals.
+  enum class Evaluation {
+    kOutput,       ///< every signal (output rows, event handlers, diagnosis)
+    kDerivatives,  ///< all but the output-only Euler angles (flight and sensed euler_ned stay zero)
+    /// What the g-functions read (mission_event_functions, the actuator
+    /// limits: the actuator commands): as kDerivatives, and while the stack
+    /// flies without the aero loads at the achieved deflections, which reach
+    /// neither a g nor a command there (the trim feedforward evaluates its own
+    /// loads at zero deflections). F_aero_body, M_aero_cm_body, F_fins_body,
+    /// M_fins_body and what is summed from them are then NaN. The winged
+    /// body's loads are evaluated: its load factor feeds the descent guidance.
+    kEvents,
+  };
+
+  /// Evaluates the signals `what` asks for, and the derivatives if ydot is not
+  /// empty (with Evaluation::kDerivatives or kOutput).
+  RhsStatus evaluate(double t, std::span<const double> y, MissionSignals& s, std::span<double> ydot,
+                     Evaluation what = Evaluation::kOutput) const;
 
   const MissionMode& mode() const { return mode_; }
 

@@ -210,7 +210,8 @@ RhsStatus PointMassMissionSystem::evaluate(double t, std::span<const double> y, 
   f.r_eci = blocks_.position_eci.vec<3>(y);
   f.v_eci = blocks_.velocity_eci.vec<3>(y);
   f.mass_kg = blocks_.mass.scalar(y);
-  if (!environment_.evaluate(f)) return RhsStatus::kFatal;
+  // The Euler angles of the attitude the state does not have: apply_attitude() sets them.
+  if (!environment_.evaluate(f, EulerAngles::kSkip)) return RhsStatus::kFatal;
   const Eigen::Matrix3d C_ned_from_eci = f.C_ned_from_ecef * f.C_ecef_from_eci;
 
   // 2. Mass properties (the CM, for the trim).
@@ -230,7 +231,8 @@ RhsStatus PointMassMissionSystem::evaluate(double t, std::span<const double> y, 
                                                                       launch_frame_, gm);
   } else {
     s.descent_inputs = descent_inputs(s);
-    const DescentGuidanceCommand cmd = descent_guidance_.command(s.descent_inputs, mode_.bank_side);
+    s.descent_command = descent_guidance_.command(s.descent_inputs, mode_.bank_side);
+    const DescentGuidanceCommand& cmd = s.descent_command;
     s.alpha_cmd_rad = cmd.alpha_rad;
     s.bank_cmd_rad = cmd.bank_rad;
     s.C_cmd_body_from_eci = cmd.C_body_from_ned * C_ned_from_eci;

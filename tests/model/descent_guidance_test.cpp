@@ -19,6 +19,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -200,4 +201,46 @@ TEST_CASE("parameters out of range are rejected, naming the parameter") {
   p = params();
   p.load_onset_fraction = 1.0;
   CHECK_THROWS_WITH_AS(DescentGuidance{p}, doctest::Contains("load_onset_fraction"), std::invalid_argument);
+}
+
+TEST_CASE("range, bearing and the bank-reversal g are those of the formulas with a call at each use, bit for bit") {
+  // The law takes the sines and cosines of the target latitude and the bank
+  // limit once, and of the current latitude once for range and bearing; the
+  // values must be those of the formulas as first written (the same functions
+  // of the same arguments in the same order). A target off the equator so
+  // that every term is non-trivial (the WBRV's, config/wbrv: 11.5 deg N, 85 deg E).
+  DescentGuidanceParameters p = params();
+  p.target_latitude_rad = 11.5 * kDeg;
+  p.target_longitude_rad = 85.0 * kDeg;
+  const DescentGuidance g(p);
+  const double phi_t = p.target_latitude_rad, lambda_t = p.target_longitude_rad;
+  const auto hav = [](double x) { return std::sin(0.5 * x) * std::sin(0.5 * x); };
+  int compared = 0;
+  for (double lat = 5.0; lat <= 20.0; lat += 0.83) {
+    for (double lon = 78.0; lon <= 92.0; lon += 0.71) {
+      const double phi = lat * kDeg, lambda = lon * kDeg;
+      const double h = hav(phi_t - phi) + std::cos(phi) * std::cos(phi_t) * hav(lambda_t - lambda);
+      const double range = 2.0 * p.earth_radius_m * std::asin(std::sqrt(std::clamp(h, 0.0, 1.0)));
+      const double dl = lambda_t - lambda;
+      const double bearing = std::atan2(std::sin(dl) * std::cos(phi_t),
+                                        std::cos(phi) * std::sin(phi_t) - std::sin(phi) * std::cos(phi_t) * std::cos(dl));
+      CHECK(g.range_to_go_m(phi, lambda) == range);
+      CHECK(g.bearing_to_target_rad(phi, lambda) == bearing);
+      DescentGuidanceInputs in = state(0.0, 40e3, 2000.0, 2.0);
+      in.latitude_rad = phi;
+      in.longitude_rad = lambda;
+      in.v_ned_m_s = Eigen::Vector3d(-800.0, 1500.0, 100.0);  // heading ~118 deg, descending
+      in.v_air_ned_m_s = in.v_ned_m_s;
+      for (const BankSide side : {BankSide::kLeft, BankSide::kRight}) {
+        const DescentGuidanceCommand c = g.command(in, side);
+        CHECK(c.range_to_go_m == range);
+        CHECK(c.bearing_to_target_rad == bearing);
+        CHECK(g.g_bank_reversal(c, side) == g.g_bank_reversal(in, side));
+        const DescentGuidanceSwitches sw = g.switching_functions(in, side);
+        CHECK(sw.bank_limit == c.range_to_go_m - c.glide_range_m * std::cos(p.max_bank_rad));
+      }
+      ++compared;
+    }
+  }
+  CHECK(compared > 300);
 }

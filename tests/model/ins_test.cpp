@@ -364,5 +364,26 @@ TEST_CASE("impossible INS parameters are refused with the parameter and axis nam
   CHECK(layout.size() == 0);  // nothing declared by a refused INS
 }
 
+TEST_CASE("the sensed DCM is that of the sensed quaternion, and skipping the Euler angles changes nothing else") {
+  InsParameters p;
+  p.accelerometer.lag_time_constant_s = Eigen::Vector3d::Constant(0.01);
+  StateLayout layout;
+  const Ins ins(p, layout);
+  std::vector<double> y(layout.size(), 0.0);
+  const std::span<double> ys(y);
+  ins.gyro_rate_block().vec<3>(ys) = Eigen::Vector3d(0.01, -0.02, 0.03);
+  ins.nav_quaternion_block().vec<4>(ys) = 1.01 * quaternion_from_dcm(dcm_from_euler321(0.4, -0.3, 2.0));  // |q| != 1
+  const Eigen::Matrix3d C_ned_from_eci = frame_rotation(2, -0.5 - std::numbers::pi / 2) * frame_rotation(3, 1.9);
+  const InsOutput full = ins.sensed(0.0, y, Eigen::Vector3d::Zero(), C_ned_from_eci);
+  const InsOutput skipped = ins.sensed(0.0, y, Eigen::Vector3d::Zero(), C_ned_from_eci, EulerAngles::kSkip);
+  CHECK(full.C_body_from_eci == dcm_b_from_a(full.q_eci_to_body));
+  CHECK(full.euler_ned == euler321_from_dcm(full.C_body_from_eci * C_ned_from_eci.transpose()));
+  CHECK(skipped.euler_ned == Eigen::Vector3d::Zero());
+  CHECK(skipped.C_body_from_eci == full.C_body_from_eci);
+  CHECK(skipped.q_eci_to_body == full.q_eci_to_body);
+  CHECK(skipped.omega_body == full.omega_body);
+  CHECK(skipped.specific_force_body == full.specific_force_body);
+}
+
 }  // namespace
 }  // namespace rlvsim

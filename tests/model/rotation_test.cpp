@@ -83,3 +83,20 @@ TEST_CASE("angle differences wrap into (-pi, pi]") {
   CHECK(std::abs(wrap_angle_difference(kPi - 0.1, -kPi + 0.1) - (-0.2)) < kRoundOff);
   CHECK(std::abs(wrap_angle_difference(0.1, 0.3) + 0.2) < kRoundOff);
 }
+
+TEST_CASE("roll321_from_dcm is the roll of euler321_from_dcm, bit for bit") {
+  // Attitudes over the whole range of each angle (pitch short of +-90 deg,
+  // where roll and yaw are not separable), on a grid that is not aligned with
+  // multiples of pi/2.
+  int compared = 0;
+  for (double roll = -3.1; roll <= 3.1; roll += 0.37) {
+    for (double pitch = -1.5; pitch <= 1.5; pitch += 0.29) {
+      for (double yaw = -3.1; yaw <= 3.1; yaw += 0.53) {
+        const Eigen::Matrix3d C = dcm_from_euler321(roll, pitch, yaw);
+        CHECK(roll321_from_dcm(C) == euler321_from_dcm(C).x());
+        ++compared;
+      }
+    }
+  }
+  CHECK(compared > 1000);
+}

@@ -9,6 +9,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -47,4 +48,44 @@ TEST_CASE("the bank angle is the roll of the wind axes about the velocity") {
   // Nose up by alpha = 20 deg with the velocity horizontal: wings level, bank 0.
   const Eigen::Matrix3d C2 = dcm_from_euler321(0.0, 20 * kDeg, 0.0);
   CHECK(std::abs(bank_angle(C2, 20 * kDeg, 0.0)) < 1e-12);
+}
+
+namespace {
+// ground_range() as first written, with a sine or cosine call at each use:
+// GroundTrack takes each once and must give these values bit for bit (the
+// same functions of the same arguments, combined in the same order).
+GroundRange ground_range_as_written(double lat0, double lon0, double azimuth, double lat, double lon, double R) {
+  const double dlon = lon - lon0;
+  const double a = std::pow(std::sin(0.5 * (lat - lat0)), 2) +
+                   std::cos(lat0) * std::cos(lat) * std::pow(std::sin(0.5 * dlon), 2);
+  const double d = 2.0 * std::atan2(std::sqrt(a), std::sqrt(std::max(0.0, 1.0 - a)));
+  const double bearing = std::atan2(std::sin(dlon) * std::cos(lat),
+                                    std::cos(lat0) * std::sin(lat) - std::sin(lat0) * std::cos(lat) * std::cos(dlon));
+  const double x = std::asin(std::clamp(std::sin(d) * std::sin(bearing - azimuth), -1.0, 1.0));
+  const double s = std::atan2(std::sin(d) * std::cos(bearing - azimuth), std::cos(d));
+  return {R * s, R * x};
+}
+}  // namespace
+
+TEST_CASE("a ground track gives the ranges of the formulas with a call at each use, bit for bit") {
+  // The WBRV launch point (config/wbrv/mission.json: 13.7 deg N, 80.2 deg E,
+  // azimuth 135 deg) and a grid of points around it out to 20 deg, beyond the
+  // mission's ~650 km, in every direction and across the antimeridian side.
+  const double lat0 = 13.7 * kDeg, lon0 = 80.2 * kDeg, azimuth = 135 * kDeg;
+  const GroundTrack track(lat0, lon0, azimuth, kR);
+  int compared = 0;
+  for (double dlat = -20.0; dlat <= 20.0; dlat += 0.7) {
+    for (double dlon = -20.0; dlon <= 20.0; dlon += 0.9) {
+      const double lat = lat0 + dlat * kDeg, lon = lon0 + dlon * kDeg;
+      const GroundRange expected = ground_range_as_written(lat0, lon0, azimuth, lat, lon, kR);
+      const GroundRange g = track.range(lat, lon);
+      CHECK(g.downrange_m == expected.downrange_m);
+      CHECK(g.crossrange_m == expected.crossrange_m);
+      const GroundRange f = ground_range(lat0, lon0, azimuth, lat, lon, kR);
+      CHECK(f.downrange_m == expected.downrange_m);
+      CHECK(f.crossrange_m == expected.crossrange_m);
+      ++compared;
+    }
+  }
+  CHECK(compared > 2000);
 }
