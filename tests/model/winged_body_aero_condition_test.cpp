@@ -102,7 +102,9 @@ TEST_CASE("calls on one shared Condition equal the same calls each at a fresh co
   const WingedBodyAero model = shipped_model();
   const Eigen::Vector3d omega(0.02, -0.01, 0.03);
   const Eigen::Vector3d cm = model.parameters().mrc_body_m + Eigen::Vector3d(0.2, 0.0, 0.05);
-  for (const auto& [mach, alpha_deg, beta_deg] : kConditions) {
+  for (const auto& condition : kConditions) {
+    // Plain names, not a structured binding: clang 14 cannot capture those in INFO's lambda.
+    const double mach = condition[0], alpha_deg = condition[1], beta_deg = condition[2];
     const AirData air = air_at(mach, alpha_deg, beta_deg);
     for (double k : {0.0, 1.0, -2.0}) {
       const SurfaceDeflections d = flown_deflections(k);
