@@ -118,23 +118,24 @@ DescentGuidanceCommand DescentGuidance::command(const DescentGuidanceInputs& in,
   return c;
 }
 
-double DescentGuidance::g_bank_reversal(const DescentGuidanceInputs& in, BankSide side) const {
-  const double bearing = bearing_to_target_rad(in.latitude_rad, in.longitude_rad);
-  const double heading_error = wrap_angle_difference(bearing, std::atan2(in.v_ned_m_s.y(), in.v_ned_m_s.x()));
+double DescentGuidance::g_bank_reversal(double heading_error_rad, BankSide side) const {
   const double sign = side == BankSide::kRight ? 1.0 : -1.0;
-  return p_.reversal_deadband_rad + sign * heading_error;
+  return p_.reversal_deadband_rad + sign * heading_error_rad;
+}
+
+double DescentGuidance::g_bank_reversal(const DescentGuidanceInputs& in, BankSide side) const {
+  return g_bank_reversal(signals(in).heading_error_rad, side);
 }
 
 double DescentGuidance::g_bank_reversal(const DescentGuidanceCommand& command, BankSide side) const {
-  const double sign = side == BankSide::kRight ? 1.0 : -1.0;
-  return p_.reversal_deadband_rad + sign * command.heading_error_rad;
+  return g_bank_reversal(command.heading_error_rad, side);
 }
 
 DescentGuidanceSwitches DescentGuidance::switching_functions(const DescentGuidanceInputs& in,
                                                              BankSide side) const {
   const Signals s = signals(in);
   DescentGuidanceSwitches g;
-  g.bank_reversal = p_.reversal_deadband_rad + (side == BankSide::kRight ? 1.0 : -1.0) * s.heading_error_rad;
+  g.bank_reversal = g_bank_reversal(s.heading_error_rad, side);
   g.over_range = s.glide_range_m - s.range_to_go_m;
   g.bank_limit = s.range_to_go_m - s.glide_range_m * cos_max_bank_;
   g.load_onset = in.load_factor - p_.load_onset_fraction * p_.max_load_factor;

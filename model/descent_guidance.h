@@ -179,6 +179,8 @@ class DescentGuidance {
   // sine) given: signals() takes them once for both.
   double range_to_go_m(double latitude_rad, double longitude_rad, double cos_latitude) const;
   double bearing_to_target_rad(double longitude_rad, double sin_latitude, double cos_latitude) const;
+  /// [rad] dpsi_db + s dpsi (file comment): the one formula of the reversal g.
+  double g_bank_reversal(double heading_error_rad, BankSide side) const;
 
   DescentGuidanceParameters p_;
   // Functions of the parameters alone, taken once.

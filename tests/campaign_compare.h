@@ -11,10 +11,9 @@
 #include <vector>
 
 #include "io/campaign_reader.h"
+#include "tests/same_bits.h"
 
 namespace rlvsim::test {
-
-inline bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 inline void check_same_runs(const std::string& a_path, const std::string& b_path) {
   const CampaignReader a(a_path), b(b_path);

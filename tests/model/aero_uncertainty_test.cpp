@@ -28,11 +28,12 @@
 #include "model/ascent_aero.h"
 #include "model/winged_body_aero.h"
 #include "sim/aero_config.h"
+#include "tests/shipped_winged_body.h"
 
 namespace rlvsim {
 namespace {
 
-const std::string kAeroDir = std::string(RLVSIM_SOURCE_DIR) + "/config/wbrv/aero";
+using test::kShippedAeroDir;
 constexpr double kPi = 3.141592653589793;
 constexpr double kDeg = kPi / 180.0;
 
@@ -43,24 +44,10 @@ constexpr double kRoundoff = 1e-12;
 /// interpolants of O(1) coefficients rounds to ~1e-16 / 1e-3 = 1e-13.
 constexpr double kDifferenceRoundoff = 1e-9;
 
-nlohmann::json tables_json() {
-  return {{"basic", "wb_basic.csv"},
-          {"elevon", "wb_elevon.csv"},
-          {"body_flap", "wb_bodyflap.csv"},
-          {"speed_brake", "wb_speedbrake.csv"},
-          {"lateral_basic", "wb_lateral_basic.csv"},
-          {"lateral_elevon", "wb_lateral_elevon.csv"},
-          {"lateral_speed_brake", "wb_lateral_speedbrake.csv"},
-          {"aileron", "wb_aileron.csv"},
-          {"rudder", "wb_rudder.csv"},
-          {"damping_lateral", "wb_damping_lateral.csv"},
-          {"pitch_damping", "wb_pitch_damping.csv"}};
-}
-
 WingedBodyAero winged_body(const nlohmann::json& uncertainty) {
-  nlohmann::json j = {{"tables", tables_json()}};
+  nlohmann::json j = test::shipped_winged_body_config();
   if (!uncertainty.is_null()) j["uncertainty"] = uncertainty;
-  return WingedBodyAero(parse_winged_body_aero(ConfigNode(j, "/winged_body_aero"), kAeroDir));
+  return test::shipped_winged_body_aero(j);
 }
 
 const nlohmann::json kDispersed = {{"CL", {{"scale", 1.07}, {"offset", 0.01}}},
@@ -181,11 +168,12 @@ TEST_CASE("The dispersed aileron and rudder effectiveness equal differences of t
 }
 
 TEST_CASE("Uncertainty config values out of range are config errors naming the path") {
-  nlohmann::json j = {{"tables", tables_json()}, {"uncertainty", {{"CL", {{"scale", -1.0}}}}}};
-  CHECK_THROWS_WITH_AS(parse_winged_body_aero(ConfigNode(j, "/mission/winged_body_aero"), kAeroDir),
+  nlohmann::json j = test::shipped_winged_body_config();
+  j["uncertainty"] = {{"CL", {{"scale", -1.0}}}};
+  CHECK_THROWS_WITH_AS(parse_winged_body_aero(ConfigNode(j, "/mission/winged_body_aero"), kShippedAeroDir),
                        doctest::Contains("/mission/winged_body_aero/uncertainty/CL/scale"), ConfigError);
   j["uncertainty"] = {{"CQ", {{"scale", 1.0}}}};
-  CHECK_THROWS_WITH_AS(parse_winged_body_aero(ConfigNode(j, "/mission/winged_body_aero"), kAeroDir),
+  CHECK_THROWS_WITH_AS(parse_winged_body_aero(ConfigNode(j, "/mission/winged_body_aero"), kShippedAeroDir),
                        doctest::Contains("CQ"), ConfigError);
 }
 

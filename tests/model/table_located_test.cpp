@@ -18,54 +18,27 @@
 #include <vector>
 
 #include "model/table.h"
+#include "tests/model/random_table.h"
+#include "tests/same_bits.h"
 
 namespace rlvsim {
 namespace {
 
-bool same_bits(double a, double b) {
-  if (std::isnan(a) && std::isnan(b)) return true;
-  return std::memcmp(&a, &b, sizeof a) == 0;
-}
+using test::random_coordinate;
+using test::RandomCubicAxes;
+using test::same_bits_or_both_nan;
 
+/// A random table and its breakpoints (test::random_table).
 struct RandomTable {
   Table table;
   std::vector<std::vector<double>> breakpoints;
 };
 
 RandomTable random_table(std::mt19937_64& rng, std::size_t dims, bool allow_cubic) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<TableAxis> axes;
-  std::vector<std::vector<double>> bps;
-  std::size_t count = 1;
-  for (std::size_t d = 0; d < dims; ++d) {
-    const std::size_t n = u(rng) < 0.15 ? 1 : 2 + static_cast<std::size_t>(u(rng) * 6.0);
-    std::vector<double> b;
-    double x = -2.0 + 2.0 * u(rng);
-    for (std::size_t i = 0; i < n; ++i) {
-      b.push_back(x);
-      x += 0.1 + u(rng);
-    }
-    EdgePolicy edge = EdgePolicy::kClamp;
-    if (n > 1) edge = u(rng) < 0.5 ? EdgePolicy::kClamp : EdgePolicy::kExtrapolate;
-    const TableInterpolation interp =
-        allow_cubic && n >= 3 && u(rng) < 0.5 ? TableInterpolation::kCubic : TableInterpolation::kLinear;
-    axes.push_back(TableAxis{"x" + std::to_string(d), b, edge, interp});
-    bps.push_back(b);
-    count *= n;
-  }
-  std::vector<double> values(count);
-  for (double& v : values) v = -3.0 + 6.0 * u(rng);
-  return {Table("random", axes, values), bps};
-}
-
-/// A query on one axis: inside a cell, at a breakpoint, or beyond an end.
-double random_coordinate(std::mt19937_64& rng, const std::vector<double>& b) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const double r = u(rng);
-  if (r < 0.3) return b[static_cast<std::size_t>(u(rng) * static_cast<double>(b.size()))];
-  if (r < 0.4) return b.front() - 0.5 * u(rng);
-  if (r < 0.5) return b.back() + 0.5 * u(rng);
-  return b.front() + (b.back() - b.front()) * u(rng);
+  Table t = test::random_table(rng, dims, allow_cubic ? RandomCubicAxes::kThreeOrMoreBreakpoints : RandomCubicAxes::kNone);
+  std::vector<std::vector<double>> breakpoints;
+  for (const TableAxis& axis : t.axes()) breakpoints.push_back(axis.breakpoints);
+  return {std::move(t), std::move(breakpoints)};
 }
 
 void check_same(const Table& t, const std::vector<double>& x) {
@@ -73,13 +46,13 @@ void check_same(const Table& t, const std::vector<double>& x) {
   for (std::size_t d = 0; d < x.size(); ++d) where.push_back(t.locate(d, x[d]));
   const double plain = t(x), located = t.at(where);
   INFO("plain " << plain << " located " << located);
-  CHECK(same_bits(plain, located));
+  CHECK(same_bits_or_both_nan(plain, located));
   for (std::size_t axis = 0; axis < x.size(); ++axis) {
     const double r = t.right_slope(x, axis), rl = t.right_slope(where, axis);
     const double c = t.central_slope(x, axis), cl = t.central_slope(where, axis);
     INFO("axis " << axis << ": right " << r << " vs " << rl << ", central " << c << " vs " << cl);
-    CHECK(same_bits(r, rl));
-    CHECK(same_bits(c, cl));
+    CHECK(same_bits_or_both_nan(r, rl));
+    CHECK(same_bits_or_both_nan(c, cl));
   }
 }
 
@@ -143,7 +116,7 @@ TEST_CASE("a location on one table serves another with the same axis, and same_a
   CHECK_FALSE(a.same_axis(0, b, 1));  // other name
   CHECK_FALSE(a.same_axis(2, b, 0));  // no such axis
   const std::array<AxisLocation, 2> where{a.locate(0, 1.7), a.locate(1, 0.31)};
-  CHECK(same_bits(b.at(where), b.at(1.7, 0.31)));
+  CHECK(same_bits_or_both_nan(b.at(where), b.at(1.7, 0.31)));
 }
 
 TEST_CASE("at_same_axes gives each table's located value bit for bit, and looks up unlike tables one by one") {
@@ -168,13 +141,13 @@ TEST_CASE("at_same_axes gives each table's located value bit for bit, and looks 
         const std::array<const Table*, 2> pair{&r.table, &twin};
         std::array<double, 2> out{};
         Table::at_same_axes(pair, where, out);
-        CHECK(same_bits(out[0], r.table(x)));
-        CHECK(same_bits(out[1], twin(x)));
+        CHECK(same_bits_or_both_nan(out[0], r.table(x)));
+        CHECK(same_bits_or_both_nan(out[1], twin(x)));
         // A table with a cubic axis in the list: looked up by itself, as its own lookup.
         const std::array<const Table*, 2> mixed{&r.table, &cubic_twin};
         Table::at_same_axes(mixed, where, out);
-        CHECK(same_bits(out[0], r.table(x)));
-        CHECK(same_bits(out[1], cubic_twin(x)));
+        CHECK(same_bits_or_both_nan(out[0], r.table(x)));
+        CHECK(same_bits_or_both_nan(out[1], cubic_twin(x)));
       }
     }
   }

@@ -21,53 +21,16 @@
 #include <vector>
 
 #include "model/table.h"
+#include "tests/model/random_table.h"
+#include "tests/same_bits.h"
 
 namespace rlvsim {
 namespace {
 
-bool same_bits(double a, double b) {
-  if (std::isnan(a) && std::isnan(b)) return true;
-  return std::memcmp(&a, &b, sizeof a) == 0;
-}
-
-Table random_linear_table(std::mt19937_64& rng, std::size_t dims) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<TableAxis> axes;
-  std::size_t count = 1;
-  for (std::size_t d = 0; d < dims; ++d) {
-    const std::size_t n = u(rng) < 0.15 ? 1 : 2 + static_cast<std::size_t>(u(rng) * 6.0);
-    std::vector<double> b;
-    double x = -2.0 + 2.0 * u(rng);
-    for (std::size_t i = 0; i < n; ++i) {
-      b.push_back(x);
-      x += 0.1 + u(rng);
-    }
-    EdgePolicy edge = EdgePolicy::kClamp;
-    if (n > 1) edge = u(rng) < 0.5 ? EdgePolicy::kClamp : EdgePolicy::kExtrapolate;
-    // A cubic axis of two breakpoints is the linear blend (table.h): still all-linear.
-    const TableInterpolation interp = n == 2 && u(rng) < 0.5 ? TableInterpolation::kCubic : TableInterpolation::kLinear;
-    axes.push_back(TableAxis{"x" + std::to_string(d), b, edge, interp});
-    count *= n;
-  }
-  std::vector<double> values(count);
-  for (double& v : values) v = -3.0 + 6.0 * u(rng);
-  // Some exact zeros: a signed-zero slip in the blend would show there.
-  for (double& v : values) {
-    if (u(rng) < 0.1) v = 0.0;
-  }
-  return Table("random", axes, values);
-}
-
-/// A query on one axis: inside a cell, at a breakpoint, beyond an end, or (nan_share) NaN.
-double random_coordinate(std::mt19937_64& rng, const std::vector<double>& b, double nan_share) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const double r = u(rng);
-  if (r < nan_share) return std::nan("");
-  if (r < 0.3) return b[static_cast<std::size_t>(u(rng) * static_cast<double>(b.size()))];
-  if (r < 0.4) return b.front() - 0.5 * u(rng);
-  if (r < 0.5) return b.back() + 0.5 * u(rng);
-  return b.front() + (b.back() - b.front()) * u(rng);
-}
+using test::random_coordinate;
+using test::random_table;
+using test::RandomCubicAxes;
+using test::same_bits_or_both_nan;
 
 }  // namespace
 
@@ -76,7 +39,7 @@ TEST_CASE("a slice's value and slopes equal the full table's located ones bit fo
   int checked = 0;
   for (std::size_t dims = 1; dims <= 4; ++dims) {
     for (int k = 0; k < 60; ++k) {
-      const Table t = random_linear_table(rng, dims);
+      const Table t = random_table(rng, dims, RandomCubicAxes::kTwoBreakpoints, 0.1);
       const std::size_t last = dims - 1;
       for (int h = 0; h < 6; ++h) {
         const double x_last = random_coordinate(rng, t.axis(last).breakpoints, 0.0);
@@ -89,9 +52,9 @@ TEST_CASE("a slice's value and slopes equal the full table's located ones bit fo
           std::vector<AxisLocation> full = where;
           full.push_back(t.locate(last, x_last));
           INFO("dims " << dims << " x_last " << x_last);
-          CHECK(same_bits(slice.at(where), t.at(full)));
-          CHECK(same_bits(slice.right_slope(where), t.right_slope(full, last)));
-          CHECK(same_bits(slice.central_slope(where), t.central_slope(full, last)));
+          CHECK(same_bits_or_both_nan(slice.at(where), t.at(full)));
+          CHECK(same_bits_or_both_nan(slice.right_slope(where), t.right_slope(full, last)));
+          CHECK(same_bits_or_both_nan(slice.central_slope(where), t.central_slope(full, last)));
           ++checked;
         }
       }
@@ -125,8 +88,8 @@ TEST_CASE("a slice needs an all-linear table with an axis and a coordinate it ca
   // A 1-D table's slice is the 0-D table of its value there.
   const TableSlice s(strict, 0.25);
   CHECK(s.values().dimensions() == 0);
-  CHECK(same_bits(s.at({}), strict.at(0.25)));
-  CHECK(same_bits(s.central_slope({}), 1.0));  // (1 - 0) / (1 - 0) inside the cell
+  CHECK(same_bits_or_both_nan(s.at({}), strict.at(0.25)));
+  CHECK(same_bits_or_both_nan(s.central_slope({}), 1.0));  // (1 - 0) / (1 - 0) inside the cell
 }
 
 TEST_CASE("at_same_axes tells layouts apart by the breakpoint counts, also beyond the packed key") {
@@ -139,8 +102,8 @@ TEST_CASE("at_same_axes tells layouts apart by the breakpoint counts, also beyon
   const std::array<const Table*, 2> pair{&a, &b};
   std::array<double, 2> out{};
   Table::at_same_axes(pair, where, out);
-  CHECK(same_bits(out[0], a.at(where)));
-  CHECK(same_bits(out[1], b.at(where)));
+  CHECK(same_bits_or_both_nan(out[0], a.at(where)));
+  CHECK(same_bits_or_both_nan(out[1], b.at(where)));
 
   const std::size_t n = std::size_t{1} << 15;
   std::vector<double> bp(n), v1(n), v2(n);
@@ -153,8 +116,8 @@ TEST_CASE("at_same_axes tells layouts apart by the breakpoint counts, also beyon
   const std::array<AxisLocation, 1> at{long1.locate(0, 12345.6)};
   const std::array<const Table*, 2> longs{&long1, &long2};
   Table::at_same_axes(longs, at, out);
-  CHECK(same_bits(out[0], long1.at(12345.6)));
-  CHECK(same_bits(out[1], long2.at(12345.6)));
+  CHECK(same_bits_or_both_nan(out[0], long1.at(12345.6)));
+  CHECK(same_bits_or_both_nan(out[1], long2.at(12345.6)));
 }
 
 }  // namespace rlvsim

@@ -18,43 +18,20 @@
 
 #include <array>
 #include <cmath>
-#include <cstring>
-#include <map>
 #include <numbers>
 #include <string>
 
-#include <nlohmann/json.hpp>
 
-#include "io/config_reader.h"
-#include "sim/aero_config.h"
+#include "tests/same_bits.h"
+#include "tests/shipped_winged_body.h"
 
 namespace rlvsim {
 namespace {
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-const std::string kAeroDir = std::string(RLVSIM_SOURCE_DIR) + "/config/wbrv/aero";
-
-bool same_bits(double a, double b) {
-  if (std::isnan(a) && std::isnan(b)) return true;
-  return std::memcmp(&a, &b, sizeof a) == 0;
-}
-
-WingedBodyAero shipped_model(const std::map<std::string, std::string>& overrides = {}) {
-  nlohmann::json j = {{"tables",
-                       {{"basic", "wb_basic.csv"},
-                        {"elevon", "wb_elevon.csv"},
-                        {"body_flap", "wb_bodyflap.csv"},
-                        {"speed_brake", "wb_speedbrake.csv"},
-                        {"lateral_basic", "wb_lateral_basic.csv"},
-                        {"lateral_elevon", "wb_lateral_elevon.csv"},
-                        {"lateral_speed_brake", "wb_lateral_speedbrake.csv"},
-                        {"aileron", "wb_aileron.csv"},
-                        {"rudder", "wb_rudder.csv"},
-                        {"damping_lateral", "wb_damping_lateral.csv"},
-                        {"pitch_damping", "wb_pitch_damping.csv"}}}};
-  for (const auto& [key, file] : overrides) j["tables"][key] = file;
-  return WingedBodyAero(parse_winged_body_aero(ConfigNode(j, "/winged_body_aero"), kAeroDir));
-}
+using test::same_bits_or_both_nan;
+using test::shipped_winged_body_aero;
+using test::shipped_winged_body_config;
 
 AirData air_at(double mach, double alpha_deg, double beta_deg) {
   AirData a;
@@ -68,8 +45,8 @@ AirData air_at(double mach, double alpha_deg, double beta_deg) {
 
 void check_same(const AeroLoads& a, const AeroLoads& b) {
   for (int k = 0; k < 3; ++k) {
-    CHECK(same_bits(a.F_body_N[k], b.F_body_N[k]));
-    CHECK(same_bits(a.M_cm_body_Nm[k], b.M_cm_body_Nm[k]));
+    CHECK(same_bits_or_both_nan(a.F_body_N[k], b.F_body_N[k]));
+    CHECK(same_bits_or_both_nan(a.M_cm_body_Nm[k], b.M_cm_body_Nm[k]));
   }
 }
 
@@ -99,7 +76,7 @@ SurfaceDeflections flown_deflections(double k) {
 }  // namespace
 
 TEST_CASE("calls on one shared Condition equal the same calls each at a fresh condition, bit for bit") {
-  const WingedBodyAero model = shipped_model();
+  const WingedBodyAero model = shipped_winged_body_aero();
   const Eigen::Vector3d omega(0.02, -0.01, 0.03);
   const Eigen::Vector3d cm = model.parameters().mrc_body_m + Eigen::Vector3d(0.2, 0.0, 0.05);
   for (const auto& condition : kConditions) {
@@ -110,44 +87,44 @@ TEST_CASE("calls on one shared Condition equal the same calls each at a fresh co
       const SurfaceDeflections d = flown_deflections(k);
       INFO("mach " << mach << " alpha " << alpha_deg << " deflections x" << k);
       WingedBodyAero::Condition at(air.mach, air.alpha_rad);
-      CHECK(same_bits(at.mach(), air.mach));
+      CHECK(same_bits_or_both_nan(at.mach(), air.mach));
       // The descent's order: loads, trim at zero deflections, effectiveness; then the rest.
       check_same(model.evaluate(at, air, omega, d, cm).loads, model.evaluate(air, omega, d, cm).loads);
       check_same(model.evaluate(at, air, omega, SurfaceDeflections{}, cm).loads,
                  model.evaluate(air, omega, SurfaceDeflections{}, cm).loads);
       const SurfaceEffectiveness e = model.surface_effectiveness(at);
       const SurfaceEffectiveness e0 = model.surface_effectiveness(air.mach, air.alpha_rad);
-      CHECK(same_bits(e.dCl_d_aileron_per_rad, e0.dCl_d_aileron_per_rad));
-      CHECK(same_bits(e.dCn_d_rudder_per_rad, e0.dCn_d_rudder_per_rad));
-      CHECK(same_bits(e.dCm_d_speed_brake_per_rad, e0.dCm_d_speed_brake_per_rad));
+      CHECK(same_bits_or_both_nan(e.dCl_d_aileron_per_rad, e0.dCl_d_aileron_per_rad));
+      CHECK(same_bits_or_both_nan(e.dCn_d_rudder_per_rad, e0.dCn_d_rudder_per_rad));
+      CHECK(same_bits_or_both_nan(e.dCm_d_speed_brake_per_rad, e0.dCm_d_speed_brake_per_rad));
       for (const SurfaceDeflections& s : {SurfaceDeflections{}, d}) {
         const PitchControlDerivatives p = model.pitch_control_slopes(at, s, cm);
         const PitchControlDerivatives p0 = model.pitch_control_slopes(air.mach, air.alpha_rad, s, cm);
-        CHECK(same_bits(p.dCm_d_elevon_per_rad, p0.dCm_d_elevon_per_rad));
-        CHECK(same_bits(p.dCm_d_body_flap_per_rad, p0.dCm_d_body_flap_per_rad));
+        CHECK(same_bits_or_both_nan(p.dCm_d_elevon_per_rad, p0.dCm_d_elevon_per_rad));
+        CHECK(same_bits_or_both_nan(p.dCm_d_body_flap_per_rad, p0.dCm_d_body_flap_per_rad));
         const WingedBodyLongitudinal lon = model.longitudinal(at, s);
         const WingedBodyLongitudinal lon0 = model.longitudinal(air.mach, air.alpha_rad, s);
-        CHECK(same_bits(lon.CL, lon0.CL));
-        CHECK(same_bits(lon.CD, lon0.CD));
-        CHECK(same_bits(lon.Cm, lon0.Cm));
+        CHECK(same_bits_or_both_nan(lon.CL, lon0.CL));
+        CHECK(same_bits_or_both_nan(lon.CD, lon0.CD));
+        CHECK(same_bits_or_both_nan(lon.Cm, lon0.Cm));
         const WingedBodyLateral lat = model.lateral(at, air.beta_rad, s);
         const WingedBodyLateral lat0 = model.lateral(air.mach, air.alpha_rad, air.beta_rad, s);
-        CHECK(same_bits(lat.CS, lat0.CS));
-        CHECK(same_bits(lat.Cn, lat0.Cn));
-        CHECK(same_bits(lat.Cl, lat0.Cl));
+        CHECK(same_bits_or_both_nan(lat.CS, lat0.CS));
+        CHECK(same_bits_or_both_nan(lat.Cn, lat0.Cn));
+        CHECK(same_bits_or_both_nan(lat.Cl, lat0.Cl));
       }
       // The same condition used with another model forgets the first model's look-ups.
-      const WingedBodyAero no_brake = shipped_model({{"speed_brake", "none"}});
+      const WingedBodyAero no_brake = shipped_winged_body_aero(shipped_winged_body_config({{"speed_brake", "none"}}));
       const WingedBodyLongitudinal other = no_brake.longitudinal(at, d);
       const WingedBodyLongitudinal other0 = no_brake.longitudinal(air.mach, air.alpha_rad, d);
-      CHECK(same_bits(other.CL, other0.CL));
-      CHECK(same_bits(other.Cm, other0.Cm));
+      CHECK(same_bits_or_both_nan(other.CL, other0.CL));
+      CHECK(same_bits_or_both_nan(other.Cm, other0.Cm));
     }
   }
 }
 
 TEST_CASE("at zero deflections the build-up and the derivatives are the plain table look-ups, bit for bit") {
-  const WingedBodyAero model = shipped_model();
+  const WingedBodyAero model = shipped_winged_body_aero();
   const WingedBodyAeroParameters& p = model.parameters();
   const WingedBodyAeroUncertainty& u = p.uncertainty;
   for (const auto& condition : kConditions) {
@@ -161,15 +138,15 @@ TEST_CASE("at zero deflections the build-up and the derivatives are the plain ta
       return basic.at(mach, a) + p.elevon_panel_share * panels + flap.at(mach, a, 0.0) + brake.at(mach, a, 0.0);
     };
     const WingedBodyLongitudinal lon = model.longitudinal(mach, a, SurfaceDeflections{});
-    CHECK(same_bits(lon.CL, u.CL.apply(expected(p.basic.CL, p.elevon.CL, p.body_flap.CL, p.speed_brake.CL))));
-    CHECK(same_bits(lon.CD, u.CD.apply(expected(p.basic.CD, p.elevon.CD, p.body_flap.CD, p.speed_brake.CD))));
-    CHECK(same_bits(lon.Cm, u.Cm.apply(expected(p.basic.Cm, p.elevon.Cm, p.body_flap.Cm, p.speed_brake.Cm))));
+    CHECK(same_bits_or_both_nan(lon.CL, u.CL.apply(expected(p.basic.CL, p.elevon.CL, p.body_flap.CL, p.speed_brake.CL))));
+    CHECK(same_bits_or_both_nan(lon.CD, u.CD.apply(expected(p.basic.CD, p.elevon.CD, p.body_flap.CD, p.speed_brake.CD))));
+    CHECK(same_bits_or_both_nan(lon.Cm, u.Cm.apply(expected(p.basic.Cm, p.elevon.Cm, p.body_flap.Cm, p.speed_brake.Cm))));
 
     const SurfaceEffectiveness e = model.surface_effectiveness(mach, a);
     const std::array<double, 3> x{mach, a, 0.0};
-    CHECK(same_bits(e.dCl_d_aileron_per_rad, u.Cl.scale * p.aileron_per_rad.Cl.at(mach, a, 0.0)));
-    CHECK(same_bits(e.dCn_d_rudder_per_rad, u.Cn.scale * p.rudder_per_rad.Cn.at(mach, a, 0.0)));
-    CHECK(same_bits(e.dCm_d_speed_brake_per_rad, u.Cm.scale * p.speed_brake.Cm.right_slope(x, 2)));
+    CHECK(same_bits_or_both_nan(e.dCl_d_aileron_per_rad, u.Cl.scale * p.aileron_per_rad.Cl.at(mach, a, 0.0)));
+    CHECK(same_bits_or_both_nan(e.dCn_d_rudder_per_rad, u.Cn.scale * p.rudder_per_rad.Cn.at(mach, a, 0.0)));
+    CHECK(same_bits_or_both_nan(e.dCm_d_speed_brake_per_rad, u.Cm.scale * p.speed_brake.Cm.right_slope(x, 2)));
 
     // The slopes at +0 (slices) and at -0 (the full 3-D path) are the same numbers.
     SurfaceDeflections minus_zero;
@@ -178,8 +155,8 @@ TEST_CASE("at zero deflections the build-up and the derivatives are the plain ta
     const Eigen::Vector3d cm = p.mrc_body_m + Eigen::Vector3d(0.2, 0.0, 0.05);
     const PitchControlDerivatives plus = model.pitch_control_slopes(mach, a, SurfaceDeflections{}, cm);
     const PitchControlDerivatives minus = model.pitch_control_slopes(mach, a, minus_zero, cm);
-    CHECK(same_bits(plus.dCm_d_elevon_per_rad, minus.dCm_d_elevon_per_rad));
-    CHECK(same_bits(plus.dCm_d_body_flap_per_rad, minus.dCm_d_body_flap_per_rad));
+    CHECK(same_bits_or_both_nan(plus.dCm_d_elevon_per_rad, minus.dCm_d_elevon_per_rad));
+    CHECK(same_bits_or_both_nan(plus.dCm_d_body_flap_per_rad, minus.dCm_d_body_flap_per_rad));
     // Values at -0 differ from those at +0 by the sign of a zero at most.
     const WingedBodyLateral lat_plus = model.lateral(mach, a, beta_deg * kRadPerDeg, SurfaceDeflections{});
     minus_zero.speed_brake_rad = -0.0;

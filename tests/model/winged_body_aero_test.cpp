@@ -38,6 +38,7 @@
 #include "io/config_reader.h"
 #include "sim/aero_config.h"
 #include "tests/shared_data.h"
+#include "tests/shipped_winged_body.h"
 
 namespace rlvsim {
 namespace {
@@ -48,7 +49,6 @@ constexpr double kRoundoff = 1e-12;
 /// [1/rad] central difference inside a linear cell (see the file comment).
 constexpr double kFiniteDifference = 1e-9;
 
-const std::string kAeroDir = std::string(RLVSIM_SOURCE_DIR) + "/config/wbrv/aero";
 const std::string kSsvTidy =
     std::string(RLVSIM_SHARED_DIR) + "/vehicle-data/aero/shuttle_ssv/ssv_aero_tidy_long.csv";
 
@@ -95,21 +95,7 @@ SsvValues source(const std::string& table, double key1, double alpha_deg, double
 /// The shipped data, with some terms switched off ("none") where a test
 /// isolates one term.
 WingedBodyAero shipped_model(const std::map<std::string, std::string>& overrides = {}) {
-  nlohmann::json j = {{"tables",
-                       {{"basic", "wb_basic.csv"},
-                        {"elevon", "wb_elevon.csv"},
-                        {"body_flap", "wb_bodyflap.csv"},
-                        {"speed_brake", "wb_speedbrake.csv"},
-                        {"lateral_basic", "wb_lateral_basic.csv"},
-                        {"lateral_elevon", "wb_lateral_elevon.csv"},
-                        {"lateral_speed_brake", "wb_lateral_speedbrake.csv"},
-                        {"aileron", "wb_aileron.csv"},
-                        {"rudder", "wb_rudder.csv"},
-                        {"damping_lateral", "wb_damping_lateral.csv"},
-                        {"pitch_damping", "wb_pitch_damping.csv"}}}};
-  for (const auto& [key, file] : overrides) j["tables"][key] = file;
-  const ConfigNode node(j, "/winged_body_aero");
-  return WingedBodyAero(parse_winged_body_aero(node, kAeroDir));
+  return test::shipped_winged_body_aero(test::shipped_winged_body_config(overrides));
 }
 
 /// Basic data only plus the surfaces a longitudinal test looks at (the speed

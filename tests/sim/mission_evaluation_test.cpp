@@ -29,6 +29,7 @@
 #include "sim/mission_system.h"
 #include "sim/sim_config.h"
 #include "solvers/integrator.h"
+#include "tests/same_bits.h"
 
 namespace {
 
@@ -36,7 +37,7 @@ using rlvsim::MissionSignals;
 using rlvsim::MissionSystem;
 
 /// The same bits (NaN included: a NaN g would be NaN in both).
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+using rlvsim::test::same_bits;
 
 /// Integrates the mission and compares the evaluations at every call.
 class CheckedMission final : public rlvsim::OdeSystem {

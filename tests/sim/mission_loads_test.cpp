@@ -13,41 +13,19 @@
 
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <numbers>
 #include <string>
 
-#include <nlohmann/json.hpp>
 
-#include "io/config_reader.h"
-#include "sim/aero_config.h"
+#include "tests/same_bits.h"
+#include "tests/shipped_winged_body.h"
 
 namespace rlvsim {
 namespace {
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-const std::string kAeroDir = std::string(RLVSIM_SOURCE_DIR) + "/config/wbrv/aero";
-
-bool same_bits(double a, double b) {
-  if (std::isnan(a) && std::isnan(b)) return true;
-  return std::memcmp(&a, &b, sizeof a) == 0;
-}
-
-WingedBodyAero shipped_winged_body() {
-  const nlohmann::json j = {{"tables",
-                             {{"basic", "wb_basic.csv"},
-                              {"elevon", "wb_elevon.csv"},
-                              {"body_flap", "wb_bodyflap.csv"},
-                              {"speed_brake", "wb_speedbrake.csv"},
-                              {"lateral_basic", "wb_lateral_basic.csv"},
-                              {"lateral_elevon", "wb_lateral_elevon.csv"},
-                              {"lateral_speed_brake", "wb_lateral_speedbrake.csv"},
-                              {"aileron", "wb_aileron.csv"},
-                              {"rudder", "wb_rudder.csv"},
-                              {"damping_lateral", "wb_damping_lateral.csv"},
-                              {"pitch_damping", "wb_pitch_damping.csv"}}}};
-  return WingedBodyAero(parse_winged_body_aero(ConfigNode(j, "/winged_body_aero"), kAeroDir));
-}
+using test::same_bits_or_both_nan;
+using test::shipped_winged_body_aero;
 
 LiftoffNodalAeroParameters one_node() {
   LiftoffNodalAeroParameters p;
@@ -57,29 +35,29 @@ LiftoffNodalAeroParameters one_node() {
 
 void check_same(const AeroLoads& a, const AeroLoads& b) {
   for (int k = 0; k < 3; ++k) {
-    CHECK(same_bits(a.F_body_N[k], b.F_body_N[k]));
-    CHECK(same_bits(a.M_cm_body_Nm[k], b.M_cm_body_Nm[k]));
+    CHECK(same_bits_or_both_nan(a.F_body_N[k], b.F_body_N[k]));
+    CHECK(same_bits_or_both_nan(a.M_cm_body_Nm[k], b.M_cm_body_Nm[k]));
   }
 }
 
 void check_same(const ControlEffectiveness& a, const ControlEffectiveness& b) {
-  CHECK(same_bits(a.fin_pitch, b.fin_pitch));
-  CHECK(same_bits(a.fin_yaw, b.fin_yaw));
-  CHECK(same_bits(a.sitvc_pitch, b.sitvc_pitch));
-  CHECK(same_bits(a.sitvc_yaw, b.sitvc_yaw));
-  CHECK(same_bits(a.body_flap_pitch, b.body_flap_pitch));
-  CHECK(same_bits(a.speed_brake_pitch, b.speed_brake_pitch));
-  CHECK(same_bits(a.inner_elevon_pitch, b.inner_elevon_pitch));
-  CHECK(same_bits(a.outer_elevon_pitch, b.outer_elevon_pitch));
-  CHECK(same_bits(a.outer_elevon_roll, b.outer_elevon_roll));
-  CHECK(same_bits(a.rudder_yaw, b.rudder_yaw));
+  CHECK(same_bits_or_both_nan(a.fin_pitch, b.fin_pitch));
+  CHECK(same_bits_or_both_nan(a.fin_yaw, b.fin_yaw));
+  CHECK(same_bits_or_both_nan(a.sitvc_pitch, b.sitvc_pitch));
+  CHECK(same_bits_or_both_nan(a.sitvc_yaw, b.sitvc_yaw));
+  CHECK(same_bits_or_both_nan(a.body_flap_pitch, b.body_flap_pitch));
+  CHECK(same_bits_or_both_nan(a.speed_brake_pitch, b.speed_brake_pitch));
+  CHECK(same_bits_or_both_nan(a.inner_elevon_pitch, b.inner_elevon_pitch));
+  CHECK(same_bits_or_both_nan(a.outer_elevon_pitch, b.outer_elevon_pitch));
+  CHECK(same_bits_or_both_nan(a.outer_elevon_roll, b.outer_elevon_roll));
+  CHECK(same_bits_or_both_nan(a.rudder_yaw, b.rudder_yaw));
 }
 
 struct Fixture {
   MissionConfig mission;
   AscentAero small_alpha{AscentAeroParameters{}};
   LiftoffNodalAero liftoff{one_node()};
-  WingedBodyAero winged_body = shipped_winged_body();
+  WingedBodyAero winged_body = shipped_winged_body_aero();
   MissionLoads loads{mission, small_alpha, liftoff, winged_body};
 };
 
@@ -148,9 +126,9 @@ TEST_CASE("the stack's outer-elevon roll moment is the difference of the two lat
           ascent_aero_loads(AscentAeroMode::kSmallAlpha, f.liftoff, f.small_alpha, air, cm, RM);
       const StackLoads stack = f.loads.stack(AscentAeroMode::kSmallAlpha, air, cm, d);
       // No fin deflection: the fins add zero forces and moments.
-      CHECK(same_bits(stack.total.M_cm_body_Nm.x(), body.M_cm_body_Nm.x() + stack.fins.M_cm_body_Nm.x()));
-      CHECK(same_bits(stack.total.M_cm_body_Nm.y(), body.M_cm_body_Nm.y() + stack.fins.M_cm_body_Nm.y()));
-      CHECK(same_bits(stack.total.F_body_N.z(), body.F_body_N.z() + stack.fins.F_body_N.z()));
+      CHECK(same_bits_or_both_nan(stack.total.M_cm_body_Nm.x(), body.M_cm_body_Nm.x() + stack.fins.M_cm_body_Nm.x()));
+      CHECK(same_bits_or_both_nan(stack.total.M_cm_body_Nm.y(), body.M_cm_body_Nm.y() + stack.fins.M_cm_body_Nm.y()));
+      CHECK(same_bits_or_both_nan(stack.total.F_body_N.z(), body.F_body_N.z() + stack.fins.F_body_N.z()));
     }
   }
 }

@@ -33,13 +33,14 @@
 
 #include "solvers/eigen_serial_vector_ops.h"
 #include "solvers/sundials_handles.h"
+#include "tests/same_bits.h"
 
 namespace rlvsim {
 namespace {
 
 constexpr sunindextype kLengths[] = {1, 3, 17, 60};
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+using test::same_bits;
 
 bool same_bits(N_Vector a, N_Vector b) {
   return NV_LENGTH_S(a) == NV_LENGTH_S(b) &&
@@ -83,6 +84,16 @@ struct VectorPair {
   }
   bool same() const { return same_bits(reference, fast); }
 };
+
+/// Applies op to the reference vectors, then to the fast ones (op is given
+/// which member of each VectorPair to use), and tells whether out then
+/// holds the same bits in both.
+template <class Op>
+bool same_after(const VectorPair& out, Op op) {
+  op(&VectorPair::reference);
+  op(&VectorPair::fast);
+  return out.same();
+}
 
 // Coefficients that take every branch of N_VLinearSum_Serial and N_VScale_Serial.
 constexpr double kCoefficients[] = {1.0, -1.0, 0.0, 0.37, -0.37, 2.5, -1e-6};
@@ -130,31 +141,19 @@ TEST_CASE("linear sum and scale equal SUNDIALS' bit for bit in every branch and 
       for (double b : kCoefficients) {
         INFO("n = " << n << ", a = " << a << ", b = " << b);
         // z = a x + b y, z distinct from x and y
-        N_VLinearSum(a, x.reference, b, y.reference, z.reference);
-        N_VLinearSum(a, x.fast, b, y.fast, z.fast);
-        CHECK(z.same());
+        CHECK(same_after(z, [&](N_Vector VectorPair::*v) { N_VLinearSum(a, x.*v, b, y.*v, z.*v); }));
         // z == y (SUNDIALS' axpy when b == 1)
-        N_VLinearSum(a, x.reference, b, y.reference, y.reference);
-        N_VLinearSum(a, x.fast, b, y.fast, y.fast);
-        CHECK(y.same());
+        CHECK(same_after(y, [&](N_Vector VectorPair::*v) { N_VLinearSum(a, x.*v, b, y.*v, y.*v); }));
         // z == x (axpy when a == 1: CVODE's predictor, zn[j-1] += zn[j])
-        N_VLinearSum(a, x.reference, b, y.reference, x.reference);
-        N_VLinearSum(a, x.fast, b, y.fast, x.fast);
-        CHECK(x.same());
+        CHECK(same_after(x, [&](N_Vector VectorPair::*v) { N_VLinearSum(a, x.*v, b, y.*v, x.*v); }));
         // z == x == y
-        N_VLinearSum(a, x.reference, b, x.reference, x.reference);
-        N_VLinearSum(a, x.fast, b, x.fast, x.fast);
-        CHECK(x.same());
+        CHECK(same_after(x, [&](N_Vector VectorPair::*v) { N_VLinearSum(a, x.*v, b, x.*v, x.*v); }));
         x.refill(rng);
         y.refill(rng);
       }
       INFO("n = " << n << ", c = " << a);
-      N_VScale(a, x.reference, z.reference);
-      N_VScale(a, x.fast, z.fast);
-      CHECK(z.same());
-      N_VScale(a, x.reference, x.reference);  // in place
-      N_VScale(a, x.fast, x.fast);
-      CHECK(x.same());
+      CHECK(same_after(z, [&](N_Vector VectorPair::*v) { N_VScale(a, x.*v, z.*v); }));
+      CHECK(same_after(x, [&](N_Vector VectorPair::*v) { N_VScale(a, x.*v, x.*v); }));  // in place
       x.refill(rng);
     }
     N_VDestroy(fast_template);
@@ -172,40 +171,19 @@ TEST_CASE("the other elementwise operations equal SUNDIALS' bit for bit, also in
     VectorPair y(fast_template, context.get(), rng);
     VectorPair z(fast_template, context.get(), rng);
     for (int repeat = 0; repeat < 3; ++repeat) {
-      N_VConst(-0.37, z.reference);
-      N_VConst(-0.37, z.fast);
-      CHECK(z.same());
-      N_VProd(x.reference, y.reference, z.reference);
-      N_VProd(x.fast, y.fast, z.fast);
-      CHECK(z.same());
-      N_VDiv(x.reference, y.reference, z.reference);  // y may hold a zero: +-inf or NaN, the same
-      N_VDiv(x.fast, y.fast, z.fast);
-      CHECK(z.same());
-      N_VAbs(x.reference, z.reference);
-      N_VAbs(x.fast, z.fast);
-      CHECK(z.same());
-      N_VInv(x.reference, z.reference);
-      N_VInv(x.fast, z.fast);
-      CHECK(z.same());
-      N_VAddConst(x.reference, 1e-6, z.reference);
-      N_VAddConst(x.fast, 1e-6, z.fast);
-      CHECK(z.same());
+      CHECK(same_after(z, [&](N_Vector VectorPair::*v) { N_VConst(-0.37, z.*v); }));
+      CHECK(same_after(z, [&](N_Vector VectorPair::*v) { N_VProd(x.*v, y.*v, z.*v); }));
+      // y may hold a zero: +-inf or NaN, the same.
+      CHECK(same_after(z, [&](N_Vector VectorPair::*v) { N_VDiv(x.*v, y.*v, z.*v); }));
+      CHECK(same_after(z, [&](N_Vector VectorPair::*v) { N_VAbs(x.*v, z.*v); }));
+      CHECK(same_after(z, [&](N_Vector VectorPair::*v) { N_VInv(x.*v, z.*v); }));
+      CHECK(same_after(z, [&](N_Vector VectorPair::*v) { N_VAddConst(x.*v, 1e-6, z.*v); }));
       // in place (z == x, z == y)
-      N_VProd(x.reference, y.reference, y.reference);
-      N_VProd(x.fast, y.fast, y.fast);
-      CHECK(y.same());
-      N_VDiv(x.reference, y.reference, x.reference);
-      N_VDiv(x.fast, y.fast, x.fast);
-      CHECK(x.same());
-      N_VAbs(x.reference, x.reference);
-      N_VAbs(x.fast, x.fast);
-      CHECK(x.same());
-      N_VInv(x.reference, x.reference);
-      N_VInv(x.fast, x.fast);
-      CHECK(x.same());
-      N_VAddConst(x.reference, -2.5, x.reference);
-      N_VAddConst(x.fast, -2.5, x.fast);
-      CHECK(x.same());
+      CHECK(same_after(y, [&](N_Vector VectorPair::*v) { N_VProd(x.*v, y.*v, y.*v); }));
+      CHECK(same_after(x, [&](N_Vector VectorPair::*v) { N_VDiv(x.*v, y.*v, x.*v); }));
+      CHECK(same_after(x, [&](N_Vector VectorPair::*v) { N_VAbs(x.*v, x.*v); }));
+      CHECK(same_after(x, [&](N_Vector VectorPair::*v) { N_VInv(x.*v, x.*v); }));
+      CHECK(same_after(x, [&](N_Vector VectorPair::*v) { N_VAddConst(x.*v, -2.5, x.*v); }));
       x.refill(rng);
       y.refill(rng);
     }
@@ -237,30 +215,16 @@ TEST_CASE("signed zeros, infinities, NaN and subnormals come out as in SUNDIALS'
   for (double a : kCoefficients) {
     for (double b : kCoefficients) {
       INFO("a = " << a << ", b = " << b);
-      N_VLinearSum(a, x.reference, b, y.reference, z.reference);
-      N_VLinearSum(a, x.fast, b, y.fast, z.fast);
-      CHECK(z.same());
+      CHECK(same_after(z, [&](N_Vector VectorPair::*v) { N_VLinearSum(a, x.*v, b, y.*v, z.*v); }));
     }
     INFO("c = " << a);
-    N_VScale(a, x.reference, z.reference);
-    N_VScale(a, x.fast, z.fast);
-    CHECK(z.same());
+    CHECK(same_after(z, [&](N_Vector VectorPair::*v) { N_VScale(a, x.*v, z.*v); }));
   }
-  N_VProd(x.reference, y.reference, z.reference);
-  N_VProd(x.fast, y.fast, z.fast);
-  CHECK(z.same());
-  N_VDiv(x.reference, y.reference, z.reference);
-  N_VDiv(x.fast, y.fast, z.fast);
-  CHECK(z.same());
-  N_VAbs(x.reference, z.reference);
-  N_VAbs(x.fast, z.fast);
-  CHECK(z.same());
-  N_VInv(x.reference, z.reference);
-  N_VInv(x.fast, z.fast);
-  CHECK(z.same());
-  N_VAddConst(x.reference, -0.0, z.reference);
-  N_VAddConst(x.fast, -0.0, z.fast);
-  CHECK(z.same());
+  CHECK(same_after(z, [&](N_Vector VectorPair::*v) { N_VProd(x.*v, y.*v, z.*v); }));
+  CHECK(same_after(z, [&](N_Vector VectorPair::*v) { N_VDiv(x.*v, y.*v, z.*v); }));
+  CHECK(same_after(z, [&](N_Vector VectorPair::*v) { N_VAbs(x.*v, z.*v); }));
+  CHECK(same_after(z, [&](N_Vector VectorPair::*v) { N_VInv(x.*v, z.*v); }));
+  CHECK(same_after(z, [&](N_Vector VectorPair::*v) { N_VAddConst(x.*v, -0.0, z.*v); }));
   CHECK(same_bits(N_VMaxNorm(x.reference), N_VMaxNorm(x.fast)));  // the NaN is skipped by both
   CHECK(same_bits(N_VMin(x.reference), N_VMin(x.fast)));
   // The sum of squares meets two NaNs here (x's NaN, then inf * 0): which one
