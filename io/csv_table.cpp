@@ -7,6 +7,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -93,6 +98,53 @@ double parse_number(const std::string& field, const std::string& column, const s
   return value;
 }
 
+/// The tables parsed so far, by file and columns, each with the bytes it was
+/// parsed from. A Monte Carlo campaign builds every run's models from the
+/// same data files: reading a file's bytes again is cheap, parsing them again
+/// was 8 % of a run (callgrind). A table is reused only when the file's bytes
+/// are exactly the ones it was parsed from, so the result is always what
+/// parsing the file now would give. Thread-safe (the campaign's workers
+/// build their models concurrently); at most kMaxBytes of files are kept.
+class ParsedCache {
+ public:
+  std::optional<CsvTable> find(const std::string& key, const std::string& bytes) const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = entries_.find(key);
+    if (it == entries_.end() || it->second.bytes != bytes) return std::nullopt;
+    return it->second.table;
+  }
+  void store(const std::string& key, std::string bytes, const CsvTable& table) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (bytes.size() > kMaxBytes) return;
+    auto it = entries_.find(key);
+    if (it != entries_.end()) {
+      held_bytes_ -= it->second.bytes.size();
+      entries_.erase(it);
+    }
+    if (held_bytes_ + bytes.size() > kMaxBytes) {
+      entries_.clear();
+      held_bytes_ = 0;
+    }
+    held_bytes_ += bytes.size();
+    entries_.emplace(key, Entry{std::move(bytes), table});
+  }
+
+ private:
+  static constexpr std::size_t kMaxBytes = 64u << 20;  ///< [bytes] of file content held
+  struct Entry {
+    std::string bytes;
+    CsvTable table;
+  };
+  mutable std::mutex mutex_;
+  std::map<std::string, Entry> entries_;
+  std::size_t held_bytes_ = 0;
+};
+
+ParsedCache& parsed_cache() {
+  static ParsedCache cache;
+  return cache;
+}
+
 CsvTable read(const std::string& path, const std::vector<std::string>* wanted) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
@@ -109,8 +161,13 @@ CsvTable read(const std::string& path, const std::vector<std::string>* wanted) {
   if (std::filesystem::file_size(path, ec) > kMaxBytes) {
     throw std::runtime_error(path + ": cannot open CSV file: larger than 1 GiB");
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open CSV file for reading");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw std::runtime_error(path + ": cannot open CSV file for reading");
+  std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  if (file.bad()) throw std::runtime_error(path + ": error while reading the file");
+  const std::string key = path + '\n' + (wanted != nullptr ? join(*wanted) : std::string("*"));
+  if (std::optional<CsvTable> cached = parsed_cache().find(key, bytes)) return std::move(*cached);
+  std::istringstream in(bytes);
 
   CsvTable table;
   table.source = path;
@@ -186,6 +243,7 @@ CsvTable read(const std::string& path, const std::vector<std::string>* wanted) {
     throw std::runtime_error(at_line(path, table.header_line) +
                              "header but no data rows in the file");
   }
+  parsed_cache().store(key, std::move(bytes), table);
   return table;
 }
 

@@ -39,6 +39,8 @@ DescentGuidance::DescentGuidance(DescentGuidanceParameters parameters) : p_(std:
           "max_heading_bank_rad must be in [0, max_bank_rad]");
   require(p_.reversal_deadband_rad > 0.0 && p_.reversal_deadband_rad < std::numbers::pi,
           "reversal_deadband_rad must be in (0, pi)");
+  require(p_.min_reversal_interval_s >= 0.0 && std::isfinite(p_.min_reversal_interval_s),
+          "min_reversal_interval_s must be finite and >= 0");
   require(p_.max_load_factor > 0.0, "max_load_factor must be > 0");
   require(p_.load_onset_fraction >= 0.0 && p_.load_onset_fraction < 1.0, "load_onset_fraction must be in [0, 1)");
   require(p_.max_heat_flux_W_m2 > 0.0, "max_heat_flux_W_m2 must be > 0");
@@ -129,6 +131,13 @@ double DescentGuidance::g_bank_reversal(const DescentGuidanceInputs& in, BankSid
 
 double DescentGuidance::g_bank_reversal(const DescentGuidanceCommand& command, BankSide side) const {
   return g_bank_reversal(command.heading_error_rad, side);
+}
+
+double DescentGuidance::g_bank_reversal(const DescentGuidanceCommand& command, BankSide side, double t_s,
+                                        double last_reversal_s) const {
+  const double g = g_bank_reversal(command.heading_error_rad, side);
+  if (p_.min_reversal_interval_s <= 0.0) return g;
+  return std::max(g, last_reversal_s + p_.min_reversal_interval_s - t_s);
 }
 
 DescentGuidanceSwitches DescentGuidance::switching_functions(const DescentGuidanceInputs& in,

@@ -40,6 +40,14 @@
 // error is acceptable and crossing zero downwards when the vehicle has turned
 // dpsi_db past the target bearing; the handler then flips s.
 // bank_side_toward_target() gives the initial side.
+// Reversal lockout: with T_rev = min_reversal_interval_s > 0 and t_rev the
+// time of the last reversal, the event's g is max(dpsi_db + s dpsi, t_rev +
+// T_rev - t): no reversal sooner than T_rev after the last one, and the
+// deferred one at t_rev + T_rev if the heading error is still past the dead
+// band then. Without it a vehicle with energy to spare, banked at mu_max
+// near the target, swings its heading through the dead band every few
+// seconds and reverses each time (a roll of 2 mu_max, with the surfaces on
+// their rate limits): a chatter no guidance designer accepts.
 // Other g-functions (DescentGuidanceSwitches), at each kink of the law:
 //   over_range  = s_glide - R_go           (> 0: the energy bank is on)
 //   bank_limit  = R_go - s_glide cos mu_max (< 0: the energy bank is at mu_max)
@@ -95,6 +103,7 @@ struct DescentGuidanceParameters {
   double heading_gain = 1.0;                       ///< [rad/rad] k_psi
   double max_heading_bank_rad = 15.0 * std::numbers::pi / 180.0;   ///< [rad] mu_H,max
   double reversal_deadband_rad = 10.0 * std::numbers::pi / 180.0;  ///< [rad] dpsi_db
+  double min_reversal_interval_s = 0.0;            ///< [s] T_rev >= 0 (0: no lockout)
   double max_load_factor = 5.0;                    ///< [-] n_max
   double load_onset_fraction = 0.8;                ///< [-] f_n
   double max_heat_flux_W_m2 = 3.0e5;               ///< [W/m^2] qdot_max (30 W/cm^2)
@@ -153,6 +162,10 @@ class DescentGuidance {
   /// The same g from the heading error of a command() of the same inputs
   /// (bit for bit: command() computes dpsi as the other overload does).
   double g_bank_reversal(const DescentGuidanceCommand& command, BankSide side) const;
+  /// The same with the reversal lockout (file comment): max(g, t_rev + T_rev - t)
+  /// for the last reversal at last_reversal_s (-infinity: none yet).
+  double g_bank_reversal(const DescentGuidanceCommand& command, BankSide side, double t_s,
+                         double last_reversal_s) const;
   /// The side that turns towards the target (right if dpsi >= 0).
   BankSide bank_side_toward_target(const DescentGuidanceInputs& in) const;
 

@@ -100,6 +100,35 @@ void check_unit_interval(double value, const std::string& name, bool allow_zero)
   }
 }
 
+/// Intersection of the alpha ranges, and the smallest beta edge, of the tables.
+WingedBodyAeroEnvelope attitude_envelope(const WingedBodyAeroParameters& p) {
+  WingedBodyAeroEnvelope e;
+  const auto take = [&e](const Table& t) {
+    for (const TableAxis& a : t.axes()) {
+      if (a.breakpoints.empty()) continue;
+      if (a.name == "alpha_rad") {
+        e.alpha_min_rad = std::max(e.alpha_min_rad, a.breakpoints.front());
+        e.alpha_max_rad = std::min(e.alpha_max_rad, a.breakpoints.back());
+      } else if (a.name == "beta_rad") {
+        e.beta_max_rad = std::min(e.beta_max_rad, a.breakpoints.back());
+      }
+    }
+  };
+  for (const LongitudinalTables* l : {&p.basic, &p.elevon, &p.body_flap, &p.speed_brake}) {
+    take(l->CL);
+    take(l->CD);
+    take(l->Cm);
+  }
+  for (const LateralTables* l : {&p.lateral_basic, &p.lateral_elevon_per_rad_beta,
+                                 &p.lateral_speed_brake_per_rad_beta, &p.aileron_per_rad, &p.rudder_per_rad}) {
+    take(l->CY);
+    take(l->Cn);
+    take(l->Cl);
+  }
+  for (const Table* t : {&p.Clp, &p.Clr, &p.Cnp, &p.Cnr, &p.Cmq}) take(*t);
+  return e;
+}
+
 }  // namespace
 
 WingedBodyAero::WingedBodyAero(WingedBodyAeroParameters parameters) : p_(std::move(parameters)) {
@@ -133,6 +162,7 @@ WingedBodyAero::WingedBodyAero(WingedBodyAeroParameters parameters) : p_(std::mo
   check_axes(p_.Clr, "damping Clr", {"mach"});
   check_axes(p_.Cnp, "damping Cnp", {"mach"});
   check_axes(p_.Cnr, "damping Cnr", {"mach"});
+  envelope_ = attitude_envelope(p_);
   check_axes(p_.Cmq, "damping Cmq", {"mach", "alpha_rad"});
   check_beta_sign_rule(p_.lateral_basic.CY, "lateral basic CY");
   check_beta_sign_rule(p_.lateral_basic.Cn, "lateral basic Cn");

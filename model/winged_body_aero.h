@@ -86,6 +86,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 
 #include <Eigen/Dense>
@@ -156,6 +157,16 @@ struct WingedBodyAeroParameters {
   Table Cnr = Table::constant(0.0, "Cnr");  ///< [-] per unit r b/2V, (mach)
   Table Cmq = Table::constant(0.0, "Cmq");  ///< [-] per unit q c/2V, (mach, alpha_rad)
   WingedBodyAeroUncertainty uncertainty;    ///< [-] scale and offset per coefficient (uncertainty)
+};
+
+/// Where the tables are defined in attitude: the alpha range every table with
+/// an alpha axis covers, and the largest |beta| of the sideslip axis (the
+/// lateral tables are odd in beta). Outside it the coefficients are the
+/// tables' edge values (clamp) or extrapolations: not data.
+struct WingedBodyAeroEnvelope {
+  double alpha_min_rad = -std::numeric_limits<double>::infinity();  ///< [rad]
+  double alpha_max_rad = std::numeric_limits<double>::infinity();   ///< [rad]
+  double beta_max_rad = std::numeric_limits<double>::infinity();    ///< [rad] of |beta|
 };
 
 /// Total coefficients of eq. 24-30.
@@ -289,6 +300,9 @@ class WingedBodyAero {
   SurfaceEffectiveness surface_effectiveness(Condition& at) const;
 
   const WingedBodyAeroParameters& parameters() const { return p_; }
+  /// The attitude range of the tables (intersection over every table with an
+  /// alpha_rad or beta_rad axis; unbounded without one).
+  const WingedBodyAeroEnvelope& envelope() const { return envelope_; }
 
  private:
   /// Look-up sharing, fixed at construction: the group whose (mach, alpha)
@@ -332,6 +346,7 @@ class WingedBodyAero {
                      const Eigen::Vector3d& cm_body_m, double* CL, double* CD) const;
 
   WingedBodyAeroParameters p_;
+  WingedBodyAeroEnvelope envelope_;
   LookupPlan plan_;
 };
 

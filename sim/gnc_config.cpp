@@ -124,7 +124,7 @@ AscentGuidanceParameters parse_ascent_guidance(const ConfigNode& n, const std::s
 
 DescentGuidanceParameters parse_descent_guidance(const ConfigNode& n, const std::string& base_directory) {
   n.expect_only({"alpha_file", "target_latitude_rad", "target_longitude_rad", "earth_radius_m", "gravity_m_s2",
-                 "max_bank_rad", "heading_gain", "max_heading_bank_rad", "reversal_deadband_rad",
+                 "max_bank_rad", "heading_gain", "max_heading_bank_rad", "reversal_deadband_rad", "min_reversal_interval_s",
                  "max_load_factor", "load_onset_fraction", "max_heat_flux_W_m2", "heat_flux_onset_fraction",
                  "alpha_relief_rad", "max_speed_ratio", "alpha_interpolation", "description"});
   DescentGuidanceParameters p;
@@ -144,6 +144,7 @@ DescentGuidanceParameters parse_descent_guidance(const ConfigNode& n, const std:
   p.heading_gain = n.in_range("heading_gain", 0.0, 100.0, p.heading_gain);
   p.max_heading_bank_rad = n.in_range("max_heading_bank_rad", 0.0, p.max_bank_rad, p.max_heading_bank_rad);
   p.reversal_deadband_rad = n.in_range("reversal_deadband_rad", 1e-6, kPi - 1e-6, p.reversal_deadband_rad);
+  p.min_reversal_interval_s = n.in_range("min_reversal_interval_s", 0.0, 1e4, p.min_reversal_interval_s);
   p.max_load_factor = n.in_range("max_load_factor", 1e-3, 100.0, p.max_load_factor);
   p.load_onset_fraction = n.in_range("load_onset_fraction", 0.0, 0.999, p.load_onset_fraction);
   p.max_heat_flux_W_m2 = n.in_range("max_heat_flux_W_m2", 1.0, 1e9, p.max_heat_flux_W_m2);

@@ -41,7 +41,9 @@ void mission_event_functions(const MissionEventModels& m, const MissionMode& mod
       m.liftoff_aero.switch_g(s.time_since_liftoff_s, f.geodetic.altitude_m - m.pad_altitude_m);
   // From the heading error the evaluation's guidance command already holds.
   g[kBankReversalEvent] =
-      stack_attached(mode.phase) ? 1.0 : m.descent_guidance.g_bank_reversal(s.descent_command, mode.bank_side);
+      stack_attached(mode.phase)
+          ? 1.0
+          : m.descent_guidance.g_bank_reversal(s.descent_command, mode.bank_side, t, mode.last_bank_reversal_s);
 }
 
 bool mission_event_active(const MissionMode& mode, std::size_t i) {

@@ -9,6 +9,7 @@
 // dynamics (body rates, moments, sensed attitude, actuator states).
 
 #include <array>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -93,6 +94,8 @@ struct MissionMode {
   BankSide bank_side = BankSide::kRight;
   std::vector<ActuatorMode> actuators;
   double t_liftoff_s = 0.0;
+  /// [s] time of the last bank reversal (-infinity: none yet; the lockout of model/descent_guidance.h)
+  double last_bank_reversal_s = -std::numeric_limits<double>::infinity();
   bool booster_impacted = false;
   double booster_mass_kg = 0.0;
 };

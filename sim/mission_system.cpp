@@ -7,6 +7,8 @@
 #include <optional>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "model/rigid_body.h"
 #include "model/trajectory_geometry.h"
 #include "sim/core_signals.h"
@@ -19,9 +21,17 @@ namespace {
 constexpr double kStandardGravity = 9.80665;  // [m/s^2] g0 (3rd CGPM), for load factors
 
 
+/// Distance to the edge of the tables' attitude range [rad]: positive inside
+/// (at most pi, so that tables without an alpha or beta axis give a finite g).
+double aero_envelope_margin(const WingedBodyAeroEnvelope& e, const AirData& air) {
+  return std::min({air.alpha_rad - e.alpha_min_rad, e.alpha_max_rad - air.alpha_rad,
+                   e.beta_max_rad - std::abs(air.beta_rad), std::numbers::pi});
+}
+
 std::vector<EventSpec> make_event_specs(const ActuatorBank& bank) {
   using D = EventDirection;
   std::vector<EventSpec> e = mission_event_specs_with_switches();
+  e.push_back({"aero_envelope_exit", D::kFalling});  // MissionSystem::kAeroEnvelopeExit
   for (std::size_t k = 0; k < bank.event_count(); ++k) {
     e.push_back({bank.event_name(k), static_cast<D>(static_cast<int>(bank.event_direction(k)))});
   }
@@ -98,6 +108,7 @@ MissionSystem::MissionSystem(const SimConfig& config)
 
 bool MissionSystem::event_enabled(std::size_t i) const {
   if (i < kMissionEventsWithSwitches) return mission_event_active(mode_, i);
+  if (i == kAeroEnvelopeExit) return !stack_attached(mode_.phase) && mode_.phase != MissionPhase::kLanded;
   // Actuator events: only for the surfaces in use in the phase.
   const std::size_t k = i - kFirstActuatorEvent;
   return mode_.phase != MissionPhase::kOnPad && mode_.phase != MissionPhase::kLanded &&
@@ -341,6 +352,7 @@ void MissionSystem::event_functions(double t, std::span<const double> y, std::sp
                                   liftoff_aero_,   descent_guidance_, allocation_,
                                   output_signals_.launch_point().altitude_m};
   mission_event_functions(models, mode_, t, s, g);
+  g[kAeroEnvelopeExit] = aero_envelope_margin(winged_body_aero_.envelope(), s.flight.air);
   actuators_.event_functions(y, s.actuator_command_rad, g.subspan(kFirstActuatorEvent));
 }
 
@@ -359,6 +371,7 @@ void MissionSystem::set_control_flags_from(const MissionSignals& s) {
 EventAction MissionSystem::handle_event(std::size_t i, double t, std::span<double> y) {
   // Apogee is recorded only: nothing changes.
   if (i == static_cast<std::size_t>(MissionEvent::kApogee)) return EventAction::kContinue;
+  if (i == kAeroEnvelopeExit) return EventAction::kFail;  // event_failure() tells why
   MissionSignals s;
   evaluate(t, y, s, {});
   EventAction action = EventAction::kResetState;
@@ -402,6 +415,7 @@ EventAction MissionSystem::handle_event(std::size_t i, double t, std::span<doubl
     mode_.ascent_aero = AscentAeroMode::kSmallAlpha;
   } else if (i == kBankReversal) {
     mode_.bank_side = mode_.bank_side == BankSide::kLeft ? BankSide::kRight : BankSide::kLeft;
+    mode_.last_bank_reversal_s = t;
   } else {
     actuators_.handle_event(i - kFirstActuatorEvent, mode_.actuators, y, s.actuator_command_rad);
   }
@@ -415,6 +429,29 @@ EventAction MissionSystem::handle_event(std::size_t i, double t, std::span<doubl
   rigid_.q_eci_to_body.vec<4>(y).normalize();
   ins_.nav_quaternion_block().vec<4>(y).normalize();
   return action;
+}
+
+std::string MissionSystem::event_failure(std::size_t i, double t, std::span<const double> y) const {
+  if (i != kAeroEnvelopeExit) return {};
+  MissionSignals s;
+  evaluate(t, y, s, {});
+  const AirData& air = s.flight.air;
+  const WingedBodyAeroEnvelope& e = winged_body_aero_.envelope();
+  constexpr double kDeg = 180.0 / std::numbers::pi;
+  std::string which;
+  if (air.alpha_rad - e.alpha_min_rad <= e.alpha_max_rad - air.alpha_rad &&
+      air.alpha_rad - e.alpha_min_rad <= e.beta_max_rad - std::abs(air.beta_rad)) {
+    which = fmt::format("alpha = {:.3f} deg fell below the tables' {:.3f} deg", air.alpha_rad * kDeg,
+                        e.alpha_min_rad * kDeg);
+  } else if (e.alpha_max_rad - air.alpha_rad <= e.beta_max_rad - std::abs(air.beta_rad)) {
+    which = fmt::format("alpha = {:.3f} deg rose above the tables' {:.3f} deg", air.alpha_rad * kDeg,
+                        e.alpha_max_rad * kDeg);
+  } else {
+    which = fmt::format("|beta| = {:.3f} deg rose above the tables' {:.3f} deg", std::abs(air.beta_rad) * kDeg,
+                        e.beta_max_rad * kDeg);
+  }
+  return fmt::format("loss of control: {} (winged-body aerodynamic tables, Mach {:.3f}, altitude {:.0f} m)", which,
+                     air.mach, s.flight.geodetic.altitude_m);
 }
 
 std::string MissionSystem::diagnose(double t, std::span<const double> y) const {

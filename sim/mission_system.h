@@ -83,6 +83,7 @@ class MissionSystem : public RecordableSystem {
   void event_functions(double t, std::span<const double> y, std::span<double> g) const override;
   EventAction handle_event(std::size_t i, double t, std::span<double> y) override;
   std::string diagnose(double t, std::span<const double> y) const override;
+  std::string event_failure(std::size_t i, double t, std::span<const double> y) const override;
   std::string phase_name() const override { return std::string(to_string(mode_.phase)); }
 
   // RecordableSystem
@@ -119,7 +120,14 @@ class MissionSystem : public RecordableSystem {
   // actuators' (8 per actuator, ActuatorBank::event_index).
   static constexpr std::size_t kLiftoffAeroSwitch = kMissionEventCount;      // = kLiftoffAeroSwitchEvent
   static constexpr std::size_t kBankReversal = kMissionEventCount + 1;       // = kBankReversalEvent
-  static constexpr std::size_t kFirstActuatorEvent = kMissionEventCount + 2; // after sim/mission_events.h
+  /// The winged body leaves its aerodynamic tables' attitude range
+  /// (WingedBodyAero::envelope(): alpha below or above the tables, |beta|
+  /// beyond them): a loss of control, after which the loads are no data.
+  /// g = min(alpha - alpha_min, alpha_max - alpha, beta_max - |beta|), falling
+  /// through zero; searched while the winged body flies alone. The run ends
+  /// there as failed (EventAction::kFail), naming the angle and the limit.
+  static constexpr std::size_t kAeroEnvelopeExit = kMissionEventCount + 2;
+  static constexpr std::size_t kFirstActuatorEvent = kMissionEventCount + 3; // after sim/mission_events.h
 
  private:
   void set_control_flags_from(const MissionSignals& s);

@@ -342,6 +342,7 @@ EventAction PointMassMissionSystem::handle_event(std::size_t i, double t, std::s
     mode_.ascent_aero = AscentAeroMode::kSmallAlpha;
   } else if (i == kBankReversalEvent) {
     mode_.bank_side = mode_.bank_side == BankSide::kLeft ? BankSide::kRight : BankSide::kLeft;
+    mode_.last_bank_reversal_s = t;
   }
   return EventAction::kResetState;
 }

@@ -453,7 +453,17 @@ class CvodeRun {
         }
         const std::span<const double> y_root = as_span(y_vec_.get());
         y_event.assign(y_root.begin(), y_root.end());
+        const std::vector<double> y_root_copy = y_event;
         const EventAction action = dispatch_events(system_, sink_, fired, t, y_event);
+        if (action == EventAction::kFail) {
+          std::copy(y_root_copy.begin(), y_root_copy.end(), y_.begin());
+          grid_->emit_final(t, [&](double t_end) { emit_row(t_end, y_); });
+          add_counters();
+          result_.success = false;
+          result_.t_end = t;
+          result_.message = event_failure_message(system_, fired, t, y_root_copy);
+          return std::move(result_);
+        }
         if (action == EventAction::kStop) {
           std::copy(y_event.begin(), y_event.end(), y_.begin());
           grid_->emit_final(t, [&](double t_end) { emit_row(t_end, y_); });

@@ -321,7 +321,16 @@ class FixedStepRun {
       for (std::size_t i : enabled_) {
         if (crosses(g_a_[i], g_tmp_[i], specs[i].direction)) fired.push_back(i);
       }
+      const std::vector<double> y_root = y_event;
       const EventAction action = dispatch_events(system_, sink_, fired, t_r, y_event);
+      if (action == EventAction::kFail) {
+        y_ = y_root;
+        grid_->emit_final(t_r, [&](double t_end) { emit_row(t_end, y_); });
+        result_.success = false;
+        result_.t_end = t_r;
+        result_.message = event_failure_message(system_, fired, t_r, y_root);
+        return std::move(result_);
+      }
       if (action == EventAction::kStop) {
         y_ = y_event;
         grid_->emit_final(t_r, [&](double t_end) { emit_row(t_end, y_); });

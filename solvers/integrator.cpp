@@ -76,8 +76,9 @@ EventAction most_severe(EventAction a, EventAction b) {
       case EventAction::kContinue: return 0;
       case EventAction::kResetState: return 1;
       case EventAction::kStop: return 2;
+      case EventAction::kFail: return 3;
     }
-    return 2;  // an invalid value is treated as the safest action
+    return 3;  // an invalid value is treated as the safest action
   };
   return rank(a) >= rank(b) ? a : b;
 }
@@ -149,6 +150,18 @@ EventAction dispatch_events(OdeSystem& system, OutputSink& sink,
         names, t, system.phase_name()));
   }
   return action;
+}
+
+std::string event_failure_message(const OdeSystem& system, const std::vector<std::size_t>& fired,
+                                  double t, std::span<const double> y_before) {
+  std::string reasons, names;
+  for (std::size_t i : fired) {
+    names += (names.empty() ? "" : ", ") + system.events().at(i).name;
+    const std::string why = system.event_failure(i, t, y_before);
+    if (!why.empty()) reasons += (reasons.empty() ? "" : "; ") + why;
+  }
+  if (reasons.empty()) reasons = "event " + names + " ended the run";
+  return fmt::format("t = {:.10g} s, phase {}: {}", t, system.phase_name(), reasons);
 }
 
 OutputGrid::OutputGrid(double t0, double interval, double t_final)

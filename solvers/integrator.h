@@ -102,7 +102,9 @@ struct RunResult {
 ///   sink.on_event(name, t_r, y) with the same pre-event state y; then every
 ///   handler in index order on one working copy of y (a later handler sees the
 ///   changes of an earlier one); the most severe action wins. kStop: final row
-///   at t_r with the handled state, success, stopped_by_event. kResetState, or
+///   at t_r with the handled state, success, stopped_by_event. kFail: final
+///   row at t_r with the state before the handlers, success = false, message
+///   event_failure_message() (the system left its models' domain). kResetState, or
 ///   a change of the enabled set: restart at (t_r, handled state). A handler
 ///   that changes y must return kResetState or kStop; changing y and returning
 ///   kContinue throws std::runtime_error (the change would otherwise be lost).
@@ -136,7 +138,7 @@ std::unique_ptr<Integrator> make_integrator(const IntegratorSettings& settings);
 /// 0 <= max_order <= 5 (BDF) or 12 (Adams), event_time_tolerance > 0, all finite.
 void validate(const IntegratorSettings& settings);
 
-/// The most severe of two event actions: kStop > kResetState > kContinue.
+/// The most severe of two event actions: kFail > kStop > kResetState > kContinue.
 EventAction most_severe(EventAction a, EventAction b);
 
 // ---- Helpers shared by the integrators (the protocol documented on Integrator) ----
@@ -171,6 +173,12 @@ std::vector<std::size_t> enabled_events(const OdeSystem& system);
 EventAction dispatch_events(OdeSystem& system, OutputSink& sink,
                             const std::vector<std::size_t>& fired, double t,
                             std::vector<double>& y);
+
+/// The failure message of a run ended by kFail at (t, y_before, the state
+/// before the handlers): "t = <t> s, phase <phase>: <event_failure(i)>" for
+/// each fired event that gives a reason, else "event <names> ended the run".
+std::string event_failure_message(const OdeSystem& system, const std::vector<std::size_t>& fired,
+                                  double t, std::span<const double> y_before);
 
 /// The uniform output grid of a run, shared by every integrator.
 ///

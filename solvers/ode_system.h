@@ -26,6 +26,10 @@ enum class EventAction {
   kContinue,    ///< record the event, go on; nothing changed
   kResetState,  ///< handler changed y or the discrete mode: restart integrator
   kStop,        ///< record the event and end the run successfully
+  /// record the event and end the run as failed: the system has left the
+  /// domain where its models hold (e.g. the range of its aerodynamic tables);
+  /// the message is OdeSystem::event_failure()
+  kFail,
 };
 
 /// Static description of one event of the system.
@@ -78,6 +82,13 @@ class OdeSystem {
   /// Diagnosis for a failed step: which named state block or signal is at fault
   /// for the state y (e.g. "velocity_eci is NaN"). Empty if nothing is wrong.
   virtual std::string diagnose(double t, std::span<const double> y) const { return {}; }
+  /// Why event i, whose handler returned kFail at (t, y), ends the run: the
+  /// signal and the limit it crossed, for the failure message (empty: the
+  /// event's name is used).
+  virtual std::string event_failure(std::size_t i, double t, std::span<const double> y) const {
+    (void)i; (void)t; (void)y;
+    return {};
+  }
 
   /// Name of the current discrete phase, for messages and progress.
   virtual std::string phase_name() const { return "flight"; }

@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "model/air_data.h"
@@ -175,6 +176,35 @@ TEST_CASE("a heading error turns the vehicle towards the target and the bank rev
   in.v_ned_m_s = 1000.0 * Eigen::Vector3d(std::cos(heading2), std::sin(heading2), 0.0);
   CHECK(g.g_bank_reversal(in, BankSide::kLeft) < 0.0);
   CHECK(g.g_bank_reversal(in, BankSide::kRight) > 0.0);
+}
+
+TEST_CASE("the reversal lockout defers a reversal to T_rev after the last one and never brings one forward") {
+  DescentGuidanceParameters p = params();
+  p.min_reversal_interval_s = 30.0;
+  const DescentGuidance locked(p);
+  const DescentGuidance free(params());  // T_rev = 0: no lockout
+  // Banked left, heading 78 deg with the target at 90 deg: 12 deg past the 10 deg dead band.
+  DescentGuidanceInputs in = state(0.0, 30000.0, 1000.0, 1.5);
+  const double heading = 78.0 * kDeg;
+  in.v_ned_m_s = 1000.0 * Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
+  in.v_air_ned_m_s = in.v_ned_m_s;
+  const DescentGuidanceCommand c = locked.command(in, BankSide::kLeft);
+  const double g_heading = locked.g_bank_reversal(c, BankSide::kLeft);  // = 10 - 12 = -2 deg
+  CHECK(std::abs(g_heading + 2.0 * kDeg) < 1e-9);
+  // Last reversal at t = 100 s: at 110 s the lock holds g at 100 + 30 - 110 = 20 > 0 ...
+  CHECK(locked.g_bank_reversal(c, BankSide::kLeft, 110.0, 100.0) == 20.0);
+  // ... it falls through zero at 130 s, where the deferred reversal fires ...
+  CHECK(locked.g_bank_reversal(c, BankSide::kLeft, 130.0, 100.0) == 0.0);
+  // ... and after the lock the heading term alone decides.
+  CHECK(locked.g_bank_reversal(c, BankSide::kLeft, 140.0, 100.0) == g_heading);
+  // No reversal yet (-infinity), or no lockout: the heading term, bit for bit.
+  CHECK(locked.g_bank_reversal(c, BankSide::kLeft, 5.0, -std::numeric_limits<double>::infinity()) == g_heading);
+  CHECK(free.g_bank_reversal(c, BankSide::kLeft, 110.0, 100.0) == g_heading);
+  // A heading inside the dead band is never brought forward by the lock's end.
+  const DescentGuidanceCommand c_ok = locked.command(state(0.0, 30000.0, 1000.0, 1.5), BankSide::kLeft);
+  CHECK(locked.g_bank_reversal(c_ok, BankSide::kLeft, 140.0, 100.0) > 0.0);
+  p.min_reversal_interval_s = -1.0;
+  CHECK_THROWS_WITH_AS(DescentGuidance{p}, doctest::Contains("min_reversal_interval_s"), std::invalid_argument);
 }
 
 TEST_CASE("the commanded attitude has the commanded alpha, zero sideslip and the bank about the velocity") {

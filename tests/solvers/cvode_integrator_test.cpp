@@ -18,6 +18,7 @@
 // contract is exact (grid times t0 + k dt, counts).
 
 #include <doctest/doctest.h>
+#include <fmt/format.h>
 
 #include <cmath>
 #include <cstdio>
@@ -185,6 +186,54 @@ TEST_CASE("ground impact of a body dropped from 1000 m is located within 1e-6 s 
     CHECK(std::abs(y[1] + std::sqrt(2.0 * kStandardGravity * h0)) < 1e-6);
     CHECK(std::abs(y[0]) < 1e-6);  // [m] at the root h = 0 up to 1e-6 s * 140 m/s
   }
+}
+
+TEST_CASE("an event whose handler returns kFail ends the run as failed at the root, with "
+          "the system's reason") {
+  // Same drop as above: the "floor" (h = 0) is where the model stops holding.
+  const double kEventTime = 1e-6;                                  // [s] as above
+  const double h0 = 1000.0;                                        // [m]
+  const double t_impact = std::sqrt(2.0 * h0 / kStandardGravity);  // [s] h0 = g t^2 / 2
+  for (IntegratorKind kind : kCvodeKinds) {
+    CAPTURE(to_string(kind));
+    LambdaSystem system = vertical_motion();
+    system.phase = "falling";
+    system.specs = {{"floor", EventDirection::kFalling}};
+    system.g = [](double, std::span<const double> y, std::span<double> g) { g[0] = y[0]; };
+    system.handler = [](std::size_t, double, std::span<double> y) {
+      y[1] = 0.0;  // a kFail handler's changes are not kept: the state before the handler is
+      return EventAction::kFail;
+    };
+    system.failure = [](std::size_t, double, std::span<const double> y) {
+      return fmt::format("left the model at v = {:.1f} m/s", y[1]);
+    };
+    Recorder sink;
+    std::vector<double> y = {h0, 0.0};
+    const RunResult result = CvodeIntegrator(cvode_settings(kind)).integrate(system, 0.0, y, 100.0, sink);
+    CHECK_FALSE(result.success);
+    CHECK_FALSE(result.stopped_by_event);
+    REQUIRE(sink.events.size() == 1);
+    CHECK(std::abs(sink.events[0].t - t_impact) < kEventTime);
+    CHECK(result.t_end == sink.events[0].t);
+    CHECK(sink.rows.back().t == sink.events[0].t);  // the last row at the root, the pre-handler state
+    CHECK(sink.rows.back().y[1] == sink.events[0].y[1]);
+    CHECK(y[1] == sink.events[0].y[1]);
+    // The impact speed sqrt(2 g h0) = 140.047 m/s, printed to 0.1 m/s.
+    CHECK(result.message == fmt::format("t = {:.10g} s, phase falling: left the model at v = -140.0 m/s",
+                                        sink.events[0].t));
+    CHECK(result.stats.steps > 0);  // the counters are kept
+  }
+  // Without a reason from the system the event's name is given.
+  LambdaSystem system = vertical_motion();
+  system.specs = {{"floor", EventDirection::kFalling}};
+  system.g = [](double, std::span<const double> y, std::span<double> g) { g[0] = y[0]; };
+  system.handler = [](std::size_t, double, std::span<double>) { return EventAction::kFail; };
+  Recorder sink;
+  std::vector<double> y = {h0, 0.0};
+  const RunResult result =
+      CvodeIntegrator(cvode_settings(IntegratorKind::kBdf)).integrate(system, 0.0, y, 100.0, sink);
+  CHECK_FALSE(result.success);
+  CHECK(result.message.ends_with("phase flight: event floor ended the run"));
 }
 
 TEST_CASE("apogee of a vertical shot at 100 m/s is located within 1e-6 s of v0 / g") {

@@ -20,6 +20,7 @@
 // O(w h)^2 ~ 1e-3 here, with ample margin.
 
 #include <doctest/doctest.h>
+#include <fmt/format.h>
 
 #include <cmath>
 #include <functional>
@@ -226,6 +227,26 @@ TEST_CASE("RK4 at 0.01 s locates the ground impact of a body dropped from 1000 m
   CHECK(sink.rows.back().t == sink.events[0].t);
   CHECK(std::abs(y[1] + std::sqrt(2.0 * kStandardGravity * h0)) < 1e-9);  // [m/s] exact method
   CHECK(result.stats.root_evaluations == system.g_calls);
+}
+
+TEST_CASE("RK4: an event whose handler returns kFail ends the run as failed at the root") {
+  const double h0 = 1000.0;                                        // [m]
+  const double t_impact = std::sqrt(2.0 * h0 / kStandardGravity);  // [s] h0 = g t^2 / 2
+  LambdaSystem system = vertical_motion();
+  system.specs = {{"floor", EventDirection::kFalling}};
+  system.g = [](double, std::span<const double> y, std::span<double> g) { g[0] = y[0]; };
+  system.handler = [](std::size_t, double, std::span<double>) { return EventAction::kFail; };
+  system.failure = [](std::size_t, double, std::span<const double>) { return std::string("below the floor"); };
+  Recorder sink;
+  std::vector<double> y = {h0, 0.0};
+  const RunResult result = FixedStepIntegrator(fixed_settings(IntegratorKind::kRk4, 0.01))
+                               .integrate(system, 0.0, y, 100.0, sink);
+  CHECK_FALSE(result.success);
+  REQUIRE(sink.events.size() == 1);
+  CHECK(std::abs(sink.events[0].t - t_impact) < kEventTime);
+  CHECK(result.t_end == sink.events[0].t);
+  CHECK(sink.rows.back().t == sink.events[0].t);
+  CHECK(result.message == fmt::format("t = {:.10g} s, phase flight: below the floor", sink.events[0].t));
 }
 
 TEST_CASE("Euler locates the ground impact of its own solution") {

@@ -31,6 +31,8 @@ class LambdaSystem final : public OdeSystem {
   std::string phase = "flight";
   std::function<std::string(double, std::span<const double>)> diagnosis =
       [](double, std::span<const double>) { return std::string(); };
+  std::function<std::string(std::size_t, double, std::span<const double>)> failure =
+      [](std::size_t, double, std::span<const double>) { return std::string(); };
 
   mutable long rhs_calls = 0;
   mutable long g_calls = 0;
@@ -59,6 +61,9 @@ class LambdaSystem final : public OdeSystem {
     return diagnosis(t, y);
   }
   std::string phase_name() const override { return phase; }
+  std::string event_failure(std::size_t i, double t, std::span<const double> y) const override {
+    return failure(i, t, y);
+  }
 };
 
 struct Recorder final : OutputSink {
