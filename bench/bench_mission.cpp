@@ -300,6 +300,7 @@ int main(int argc, char** argv) {
   const std::vector<Setting> settings = {
       {"default", false, true},
       {"default sundials_dense", false, true, K::kBdf, 0, 0, false, rlvsim::LinearSolverKind::kSundialsDense},
+      {"default eigen_lu", false, true, K::kBdf, 0, 0, false, rlvsim::LinearSolverKind::kEigenLu},
       {"default jac age 51", false, true, K::kBdf, 0, 0, false, std::nullopt, 51},
       {"default jac age 500", false, true, K::kBdf, 0, 0, false, std::nullopt, 500},
       {"bdf rtol 1e-6", false, false, K::kBdf, 1e-6},

@@ -268,7 +268,7 @@ void parse_solver(const ConfigNode& n, SimConfig& c) {
   if (s.max_order < 0 || s.max_order > 12) {
     throw ConfigError(n.path() + "/max_order", "expected an integer from 0 (default) to 12");
   }
-  s.linear_solver = parse_linear_solver_kind(n.one_of("linear_solver", {"eigen_lu", "sundials_dense"}, "eigen_lu"));
+  s.linear_solver = parse_linear_solver_kind(n.one_of("linear_solver", {"eigen_lu", "sundials_dense", "block_triangular"}, "block_triangular"));
   s.jacobian_max_age_steps = n.integer("jacobian_max_age_steps", 0);
   if (s.jacobian_max_age_steps < 0) {
     throw ConfigError(n.path() + "/jacobian_max_age_steps", "expected 0 (CVODE's default, 51) or a positive integer");

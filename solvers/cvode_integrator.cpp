@@ -1,4 +1,5 @@
 #include "solvers/cvode_integrator.h"
+#include "solvers/block_triangular_linear_solver.h"
 #include "solvers/eigen_dense_linear_solver.h"
 #include "solvers/eigen_dense_matrix_ops.h"
 #include "solvers/eigen_serial_vector_ops.h"
@@ -212,6 +213,10 @@ class CvodeRun {
       if (settings_.linear_solver == LinearSolverKind::kEigenLu) {
         SUNLinearSolver ls = make_eigen_dense_linear_solver(static_cast<sunindextype>(n), ctx);
         if (ls == nullptr) throw std::runtime_error("CvodeIntegrator: make_eigen_dense_linear_solver failed");
+        linear_solver_.reset(ls);
+      } else if (settings_.linear_solver == LinearSolverKind::kBlockTriangular) {
+        SUNLinearSolver ls = make_block_triangular_linear_solver(static_cast<sunindextype>(n), ctx);
+        if (ls == nullptr) throw std::runtime_error("CvodeIntegrator: make_block_triangular_linear_solver failed");
         linear_solver_.reset(ls);
       } else {
         linear_solver_ = make_dense_linear_solver(y_vec_.get(), matrix_.get(), ctx);

@@ -24,11 +24,18 @@ IntegratorKind parse_integrator_kind(const std::string& name) {
 LinearSolverKind parse_linear_solver_kind(const std::string& name) {
   if (name == "eigen_lu") return LinearSolverKind::kEigenLu;
   if (name == "sundials_dense") return LinearSolverKind::kSundialsDense;
-  throw std::invalid_argument("linear solver: expected eigen_lu or sundials_dense, got \"" + name + "\"");
+  if (name == "block_triangular") return LinearSolverKind::kBlockTriangular;
+  throw std::invalid_argument("linear solver: expected eigen_lu, sundials_dense or block_triangular, got \"" +
+                              name + "\"");
 }
 
 std::string to_string(LinearSolverKind kind) {
-  return kind == LinearSolverKind::kEigenLu ? "eigen_lu" : "sundials_dense";
+  switch (kind) {
+    case LinearSolverKind::kEigenLu: return "eigen_lu";
+    case LinearSolverKind::kSundialsDense: return "sundials_dense";
+    case LinearSolverKind::kBlockTriangular: return "block_triangular";
+  }
+  return "invalid";
 }
 
 std::string to_string(IntegratorKind kind) {

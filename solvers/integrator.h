@@ -23,8 +23,11 @@ std::string to_string(IntegratorKind kind);
 enum class LinearSolverKind {
   kEigenLu,        ///< "eigen_lu": Eigen's partial-pivoting LU (solvers/eigen_dense_linear_solver.h)
   kSundialsDense,  ///< "sundials_dense": SUNLinSol_Dense
+  /// "block_triangular": LU of the diagonal blocks of the Newton matrix's
+  /// block triangular form (solvers/block_triangular_linear_solver.h)
+  kBlockTriangular,
 };
-/// Parses "eigen_lu", "sundials_dense"; throws std::invalid_argument otherwise.
+/// Parses "eigen_lu", "sundials_dense", "block_triangular"; throws std::invalid_argument otherwise.
 LinearSolverKind parse_linear_solver_kind(const std::string& name);
 std::string to_string(LinearSolverKind kind);
 
@@ -47,7 +50,7 @@ struct IntegratorSettings {
   /// default 51) and between linear solver setups, i.e. refactorisations of
   /// I - gamma J (CVodeSetLSetupFrequency, default 20).
   long jacobian_max_age_steps = 0;
-  LinearSolverKind linear_solver = LinearSolverKind::kEigenLu;
+  LinearSolverKind linear_solver = LinearSolverKind::kBlockTriangular;
   long linear_setup_max_age_steps = 0;
   /// BDF: the relative change of gamma = h l_0 (the step's factor in
   /// I - gamma J) beyond which CVODE refactorises (CVodeSetDeltaGammaMaxLSetup;

@@ -1,0 +1,540 @@
+#include "solvers/block_triangular_linear_solver.h"
+
+#include <algorithm>
+#include <bit>
+#include <cassert>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include <nvector/nvector_serial.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace rlvsim {
+namespace {
+
+using Index = sunindextype;
+
+/// A vector of `size` elements (sizes are Index, vectors count in size_t).
+template <class T>
+std::vector<T> sized(Index size) {
+  return std::vector<T>(static_cast<std::size_t>(size));
+}
+/// v[i] for an Index i.
+template <class T>
+T& at(std::vector<T>& v, Index i) {
+  return v[static_cast<std::size_t>(i)];
+}
+template <class T>
+const T& at(const std::vector<T>& v, Index i) {
+  return v[static_cast<std::size_t>(i)];
+}
+
+/// Every buffer of one solver, sized once for n x n (the bounds in brackets).
+struct Content {
+  explicit Content(Index size)
+      : n(size),
+        pattern_start(sized<Index>(size + 1)),
+        pattern_rows(sized<Index>(size * size)),
+        dfs_index(sized<Index>(size)),
+        lowlink(sized<Index>(size)),
+        tarjan_stack(sized<Index>(size)),
+        call_vertex(sized<Index>(size)),
+        call_edge(sized<Index>(size)),
+        perm(sized<Index>(size)),
+        position(sized<Index>(size)),
+        block_of(sized<Index>(size)),
+        block_start(sized<Index>(size + 1)),
+        lu_start(sized<Index>(size + 1)),
+        lu(sized<double>(size * size)),
+        pivots(sized<Index>(size)),
+        offdiag_start(sized<Index>(size + 1)),
+        offdiag_fill(sized<Index>(size)),
+        offdiag_column(sized<Index>(std::max<Index>(1, size * (size - 1) / 2))),
+        offdiag_value(sized<double>(std::max<Index>(1, size * (size - 1) / 2))),
+        work(sized<double>(size)) {}
+
+  Index n;
+  // Pattern, by column (the transposed graph): the rows i with M(i,j) != 0 of
+  // column j are pattern_rows[pattern_start[j] .. pattern_start[j+1]) [n^2].
+  std::vector<Index> pattern_start, pattern_rows;
+  // Tarjan: discovery index (-1: not visited), lowlink, the stack of visited
+  // vertices not yet in a component, and the depth-first path with each
+  // vertex's next edge (the explicit stack that replaces recursion) [n each].
+  std::vector<Index> dfs_index, lowlink, tarjan_stack, call_vertex, call_edge;
+  // Block form: perm[p] = the original index at permuted position p,
+  // position[i] = p, block_of[i] = the block of original index i (-1 during
+  // Tarjan: not yet in a component); block k is permuted positions
+  // block_start[k] .. block_start[k+1), its LU lu[lu_start[k] ..) [n^2 doubles].
+  std::vector<Index> perm, position, block_of, block_start, lu_start;
+  std::vector<double> lu;
+  std::vector<Index> pivots;  ///< pivots[p]: the row (local to its block) swapped with local row p
+  // Off-diagonal entries, CSR by permuted row p: offdiag_start[p] ..
+  // offdiag_start[p+1); columns in permuted order, ascending within a row. An
+  // entry pairs two states of different blocks, in one direction only (the
+  // form is triangular), so there are at most n (n - 1) / 2.
+  std::vector<Index> offdiag_start, offdiag_fill, offdiag_column;
+  std::vector<double> offdiag_value;
+  std::vector<double> work;  ///< the permuted right-hand side, then the permuted solution
+
+  Index blocks = 0;
+  bool factored = false;  ///< the last setup succeeded: solve may use its factors
+  BlockTriangularStats stats{0, 0, 0, 0};
+  sunindextype last_flag = 0;
+};
+
+Content* content_of(SUNLinearSolver s) { return static_cast<Content*>(s->content); }
+
+// ---- 1. Pattern -------------------------------------------------------------
+
+/// Bit r of the result: column[r] != 0.0 (true for a NaN, false for -0.0),
+/// for r < count <= 64.
+std::uint64_t nonzero_bits(const double* column, Index count) {
+  std::uint64_t bits = 0;
+  Index r = 0;
+#if defined(__SSE2__)
+  // Four entries a step (the scan reads all n^2 entries, a tenth of them
+  // nonzero: at one compare and branch each it cost as much as the LU): two
+  // unordered-or-unequal compares, the low halves of their 64-bit lanes
+  // shuffled together, one mask of the four sign bits.
+  const __m128d zero = _mm_setzero_pd();
+  for (; r + 4 <= count; r += 4) {
+    const __m128 low = _mm_castpd_ps(_mm_cmpneq_pd(_mm_loadu_pd(column + r), zero));
+    const __m128 high = _mm_castpd_ps(_mm_cmpneq_pd(_mm_loadu_pd(column + r + 2), zero));
+    const int four = _mm_movemask_ps(_mm_shuffle_ps(low, high, _MM_SHUFFLE(2, 0, 2, 0)));
+    bits |= static_cast<std::uint64_t>(four) << r;
+  }
+#endif
+  for (; r < count; ++r) bits |= static_cast<std::uint64_t>(column[r] != 0.0 ? 1 : 0) << r;
+  return bits;
+}
+
+/// Lists the rows of each column with a nonzero entry, diagonal included (a
+/// self-loop changes nothing in Tarjan), 64 rows at a time: one bit mask,
+/// then its set bits.
+void read_pattern(Content& c, const double* a) {
+  const Index n = c.n;
+  Index* start = c.pattern_start.data();
+  Index* rows = c.pattern_rows.data();
+  Index count = 0;
+  for (Index j = 0; j < n; ++j) {
+    start[j] = count;
+    const double* column = a + j * n;
+    for (Index base = 0; base < n; base += 64) {
+      for (std::uint64_t bits = nonzero_bits(column + base, std::min<Index>(64, n - base)); bits != 0;
+           bits &= bits - 1) {
+        rows[count++] = base + std::countr_zero(bits);
+      }
+    }
+  }
+  start[n] = count;
+}
+
+// ---- 2. Strongly connected components (Tarjan 1972, iterative) --------------
+
+/// State of one run of Tarjan's algorithm over all vertices.
+struct TarjanState {
+  Index counter = 0;      ///< the next discovery index
+  Index stack_top = 0;    ///< size of tarjan_stack
+  Index depth = 0;        ///< size of the depth-first path (call_vertex, call_edge)
+  Index fill = 0;         ///< components are placed in perm from the back: perm[fill ..) is done
+  Index emitted = 0;      ///< components found so far
+};
+
+void discover(Content& c, TarjanState& t, Index v) {
+  at(c.dfs_index, v) = t.counter;
+  at(c.lowlink, v) = t.counter;
+  ++t.counter;
+  at(c.tarjan_stack, t.stack_top++) = v;
+  at(c.call_vertex, t.depth) = v;
+  at(c.call_edge, t.depth) = at(c.pattern_start, v);
+  ++t.depth;
+}
+
+/// Pops the component whose root is v off Tarjan's stack into perm (from the
+/// back; the order within it is fixed later) and records where it starts.
+void emit_component(Content& c, TarjanState& t, Index v) {
+  Index* stack = c.tarjan_stack.data();
+  Index w = -1;
+  do {
+    w = stack[--t.stack_top];
+    at(c.block_of, w) = t.emitted;
+    at(c.perm, --t.fill) = w;
+  } while (w != v);
+  // Emission order for now; order_blocks turns it into solve order.
+  at(c.block_start, t.emitted) = t.fill;
+  ++t.emitted;
+}
+
+/// Depth-first search from root with an explicit stack: each path entry is a
+/// vertex and its next edge, so a "return" is a pop and the caller's lowlink
+/// update happens after it, as in Tarjan's recursive formulation.
+void search_from(Content& c, TarjanState& t, Index root) {
+  const Index* start = c.pattern_start.data();
+  const Index* rows = c.pattern_rows.data();
+  Index* index = c.dfs_index.data();
+  Index* low = c.lowlink.data();
+  const Index* block_of = c.block_of.data();
+  discover(c, t, root);
+  while (t.depth > 0) {
+    const Index v = at(c.call_vertex, t.depth - 1);
+    Index& edge = at(c.call_edge, t.depth - 1);
+    if (edge < start[v + 1]) {
+      const Index w = rows[edge++];
+      if (index[w] < 0) {
+        discover(c, t, w);
+      } else if (block_of[w] < 0) {
+        // Visited and in no component yet: w is on Tarjan's stack.
+        low[v] = std::min(low[v], index[w]);
+      }
+      continue;
+    }
+    --t.depth;
+    if (low[v] == index[v]) emit_component(c, t, v);
+    if (t.depth > 0) {
+      const Index parent = at(c.call_vertex, t.depth - 1);
+      low[parent] = std::min(low[parent], low[v]);
+    }
+  }
+}
+
+/// The components in emission order (for the transposed graph: sources of
+/// "row i needs x_j" first), placed in perm from the back.
+void find_components(Content& c) {
+  std::fill(c.dfs_index.begin(), c.dfs_index.end(), Index{-1});
+  std::fill(c.block_of.begin(), c.block_of.end(), Index{-1});
+  TarjanState t;
+  t.fill = c.n;
+  for (Index v = 0; v < c.n; ++v) {
+    if (at(c.dfs_index, v) < 0) search_from(c, t, v);
+  }
+  c.blocks = t.emitted;
+}
+
+// ---- Block order ------------------------------------------------------------
+
+/// Ascending original order within [first, last) (insertion sort: a block is
+/// small, and this does not allocate).
+void sort_ascending(Index* first, Index* last) {
+  for (Index* p = first + 1; p < last; ++p) {
+    const Index value = *p;
+    Index* q = p;
+    for (; q > first && *(q - 1) > value; --q) *q = *(q - 1);
+    *q = value;
+  }
+}
+
+/// Turns emission order into solve order (the last emitted component sits at
+/// the front of perm: block 0), sorts each block, and fills position,
+/// block_of (solve order) and the LU offsets.
+void order_blocks(Content& c) {
+  const Index blocks = c.blocks;
+  Index* start = c.block_start.data();
+  std::reverse(start, start + blocks);
+  start[blocks] = c.n;
+  Index* perm = c.perm.data();
+  Index* lu_start = c.lu_start.data();
+  lu_start[0] = 0;
+  Index largest = 0;
+  for (Index k = 0; k < blocks; ++k) {
+    const Index size = start[k + 1] - start[k];
+    sort_ascending(perm + start[k], perm + start[k + 1]);
+    for (Index p = start[k]; p < start[k + 1]; ++p) {
+      at(c.position, perm[p]) = p;
+      at(c.block_of, perm[p]) = k;
+    }
+    lu_start[k + 1] = lu_start[k] + size * size;
+    largest = std::max(largest, size);
+  }
+  c.stats.blocks = static_cast<int>(blocks);
+  c.stats.largest_block = static_cast<int>(largest);
+}
+
+// ---- 3./4. Gather the blocks and the off-diagonal entries -------------------
+
+/// Scatters the nonzero entries, columns in permuted order: an entry of the
+/// column's own block into that block's contiguous column-major workspace
+/// (zero-filled first), any other entry (its row is then in a later block:
+/// the order is topological) counted for its permuted row of the off-diagonal
+/// CSR; then places the off-diagonal entries in a second pass, so that each
+/// row's columns ascend.
+void gather(Content& c, const double* a) {
+  const Index n = c.n;
+  const Index* perm = c.perm.data();
+  const Index* position = c.position.data();
+  const Index* block_of = c.block_of.data();
+  const Index* block_start = c.block_start.data();
+  const Index* lu_start = c.lu_start.data();
+  const Index* pattern_start = c.pattern_start.data();
+  const Index* rows = c.pattern_rows.data();
+  double* lu = c.lu.data();
+  Index* row_start = c.offdiag_start.data();
+  std::fill(row_start, row_start + n + 1, Index{0});
+  for (Index q = 0; q < n; ++q) {
+    const Index j = perm[q];
+    const Index k = block_of[j];
+    const Index first = block_start[k];
+    const Index size = block_start[k + 1] - first;
+    double* target = lu + lu_start[k] + (q - first) * size;
+    // Column by column, not the whole workspace at once: a fill of the whole
+    // (10 kB for a block of 35) becomes memset's `rep stosb`, which callgrind
+    // counts as one instruction per byte.
+    std::fill(target, target + size, 0.0);
+    const double* source = a + j * n;
+    for (Index e = pattern_start[j]; e < pattern_start[j + 1]; ++e) {
+      const Index i = rows[e];
+      if (block_of[i] == k) {
+        target[position[i] - first] = source[i];
+      } else {
+        ++row_start[position[i] + 1];
+      }
+    }
+  }
+  for (Index p = 0; p < n; ++p) row_start[p + 1] += row_start[p];
+  Index* fill = c.offdiag_fill.data();
+  std::copy(row_start, row_start + n, fill);
+  Index* column = c.offdiag_column.data();
+  double* value = c.offdiag_value.data();
+  for (Index q = 0; q < n; ++q) {
+    const Index j = perm[q];
+    for (Index e = pattern_start[j]; e < pattern_start[j + 1]; ++e) {
+      const Index i = rows[e];
+      if (block_of[i] != block_of[j]) {
+        const Index slot = fill[position[i]]++;
+        column[slot] = q;
+        value[slot] = a[j * n + i];
+      }
+    }
+  }
+}
+
+// ---- LU with row partial pivoting (Golub & Van Loan alg. 3.4.1) -------------
+
+/// The first row of [k, size) with the largest |a| in column k (a NaN is never
+/// larger, as in SUNDIALS' denseGETRF).
+Index pivot_row(const double* column, Index k, Index size) {
+  Index best = k;
+  double largest = std::abs(column[k]);
+  for (Index i = k + 1; i < size; ++i) {
+    if (std::abs(column[i]) > largest) {
+      largest = std::abs(column[i]);
+      best = i;
+    }
+  }
+  return best;
+}
+
+/// y[0, length) -= factor * x[0, length): contiguous, vectorised at -O3
+/// (__restrict: the columns never overlap, so no run-time overlap test).
+void subtract_scaled(double* __restrict y, const double* __restrict x, double factor, Index length) {
+  for (Index i = 0; i < length; ++i) y[i] -= x[i] * factor;
+}
+
+/// The same for two columns y and z at once: they share the loads of x.
+void subtract_scaled_2(double* __restrict y, double y_factor, double* __restrict z, double z_factor,
+                       const double* __restrict x, Index length) {
+  for (Index i = 0; i < length; ++i) {
+    y[i] -= x[i] * y_factor;
+    z[i] -= x[i] * z_factor;
+  }
+}
+
+/// The rank-1 update of step k: columns j > k less l_k u_kj, two columns at a
+/// time. A zero u_kj changes nothing (x - l * 0 = x for a finite multiplier l)
+/// and is skipped: the big block stays sparse in part, fill-in notwithstanding.
+void update_trailing(double* a, Index size, Index k) {
+  const double* l = a + k * size + k + 1;
+  const Index length = size - k - 1;
+  Index j = k + 1;
+  for (; j + 1 < size; j += 2) {
+    double* y = a + j * size;
+    double* z = y + size;
+    const double u_y = y[k], u_z = z[k];
+    if (u_y != 0.0 && u_z != 0.0) {
+      subtract_scaled_2(y + k + 1, u_y, z + k + 1, u_z, l, length);
+    } else if (u_y != 0.0) {
+      subtract_scaled(y + k + 1, l, u_y, length);
+    } else if (u_z != 0.0) {
+      subtract_scaled(z + k + 1, l, u_z, length);
+    }
+  }
+  if (j < size && a[j * size + k] != 0.0) subtract_scaled(a + j * size + k + 1, l, a[j * size + k], length);
+}
+
+/// Factors the column-major size x size block a in place (L unit lower below
+/// the diagonal, U on and above it), pivots[k] the row swapped with row k.
+/// Returns -1, or the first column k whose pivot is exactly zero (the
+/// factorisation stops there, as SUNDIALS' denseGETRF does).
+Index factor_block(double* a, Index size, Index* pivots) {
+  for (Index k = 0; k < size; ++k) {
+    double* column_k = a + k * size;
+    const Index p = pivot_row(column_k, k, size);
+    pivots[k] = p;
+    if (column_k[p] == 0.0) return k;
+    if (p != k) {
+      for (Index j = 0; j < size; ++j) std::swap(a[j * size + k], a[j * size + p]);
+    }
+    const double pivot = column_k[k];
+    for (Index i = k + 1; i < size; ++i) column_k[i] /= pivot;
+    update_trailing(a, size, k);
+  }
+  return -1;
+}
+
+/// r = (LU)^-1 P r for one factored block: the row swaps in order, then the
+/// unit lower and the upper triangular solves by columns (denseGETRS' order).
+void solve_block(const double* lu, Index size, const Index* pivots, double* r) {
+  for (Index k = 0; k < size; ++k) {
+    if (pivots[k] != k) std::swap(r[k], r[pivots[k]]);
+  }
+  for (Index k = 0; k + 1 < size; ++k) {
+    subtract_scaled(r + k + 1, lu + k * size + k + 1, r[k], size - k - 1);
+  }
+  for (Index k = size - 1; k >= 0; --k) {
+    r[k] /= lu[k * size + k];
+    subtract_scaled(r, lu + k * size, r[k], k);
+  }
+}
+
+/// Factors every block in solve order; false (and last_flag) at the first
+/// exact zero pivot.
+bool factor_blocks(Content& c) {
+  for (Index k = 0; k < c.blocks; ++k) {
+    const Index first = at(c.block_start, k);
+    const Index size = at(c.block_start, k + 1) - first;
+    const Index zero = factor_block(c.lu.data() + at(c.lu_start, k), size,
+                                    c.pivots.data() + first);
+    if (zero >= 0) {
+      c.last_flag = at(c.perm, first + zero) + 1;
+      return false;
+    }
+  }
+  return true;
+}
+
+// ---- SUNLinearSolver operations ---------------------------------------------
+
+SUNLinearSolver_Type get_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
+SUNLinearSolver_ID get_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+int initialize(SUNLinearSolver s) {
+  content_of(s)->last_flag = SUNLS_SUCCESS;
+  return SUNLS_SUCCESS;
+}
+
+int setup(SUNLinearSolver s, SUNMatrix a) {
+  Content* c = content_of(s);
+  c->factored = false;
+  if (SUNMatGetID(a) != SUNMATRIX_DENSE || SUNDenseMatrix_Rows(a) != c->n ||
+      SUNDenseMatrix_Columns(a) != c->n) {
+    c->last_flag = SUNLS_ILL_INPUT;
+    return SUNLS_ILL_INPUT;
+  }
+  const double* data = SUNDenseMatrix_Data(a);
+  ++c->stats.setups;
+  read_pattern(*c, data);
+  c->stats.nonzeros = static_cast<int>(at(c->pattern_start, c->n));
+  find_components(*c);
+  order_blocks(*c);
+  gather(*c, data);
+  if (!factor_blocks(*c)) return SUNLS_LUFACT_FAIL;  // recoverable, as SUNLinSol_Dense
+  c->factored = true;
+  c->last_flag = SUNLS_SUCCESS;
+  return SUNLS_SUCCESS;
+}
+
+/// Block forward substitution: each block's right-hand side less its
+/// off-diagonal products with the earlier blocks' solution, then its LU solve.
+int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
+  Content* c = content_of(s);
+  if (!c->factored) {  // no setup, or the last one failed: no factors to use
+    c->last_flag = SUNLS_ILL_INPUT;
+    return SUNLS_ILL_INPUT;
+  }
+  const Index n = c->n;
+  const Index* perm = c->perm.data();
+  double* r = c->work.data();
+  const double* b_data = N_VGetArrayPointer(b);
+  for (Index p = 0; p < n; ++p) r[p] = b_data[perm[p]];  // before x is written: x and b may alias
+  const Index* row_start = c->offdiag_start.data();
+  const Index* column = c->offdiag_column.data();
+  const double* value = c->offdiag_value.data();
+  for (Index k = 0; k < c->blocks; ++k) {
+    const Index first = at(c->block_start, k);
+    const Index last = at(c->block_start, k + 1);
+    for (Index p = first; p < last; ++p) {
+      double sum = r[p];
+      for (Index e = row_start[p]; e < row_start[p + 1]; ++e) sum -= value[e] * r[column[e]];
+      r[p] = sum;
+    }
+    solve_block(c->lu.data() + at(c->lu_start, k), last - first,
+                c->pivots.data() + first, r + first);
+  }
+  double* x_data = N_VGetArrayPointer(x);
+  for (Index p = 0; p < n; ++p) x_data[perm[p]] = r[p];
+  c->last_flag = SUNLS_SUCCESS;
+  return SUNLS_SUCCESS;
+}
+
+sunindextype last_flag(SUNLinearSolver s) { return content_of(s)->last_flag; }
+
+/// The words of every buffer, as allocated (an Index is one integer word).
+int space(SUNLinearSolver s, long* real_words, long* integer_words) {
+  const Content* c = content_of(s);
+  const std::size_t reals = c->lu.size() + c->offdiag_value.size() + c->work.size();
+  std::size_t integers = 0;
+  for (const std::vector<Index>* v :
+       {&c->pattern_start, &c->pattern_rows, &c->dfs_index, &c->lowlink, &c->tarjan_stack,
+        &c->call_vertex, &c->call_edge, &c->perm, &c->position, &c->block_of, &c->block_start,
+        &c->lu_start, &c->pivots, &c->offdiag_start, &c->offdiag_fill, &c->offdiag_column}) {
+    integers += v->size();
+  }
+  *real_words = static_cast<long>(reals);
+  *integer_words = static_cast<long>(integers);
+  return SUNLS_SUCCESS;
+}
+
+int free_solver(SUNLinearSolver s) {
+  if (s == nullptr) return SUNLS_SUCCESS;
+  delete content_of(s);
+  s->content = nullptr;
+  SUNLinSolFreeEmpty(s);
+  return SUNLS_SUCCESS;
+}
+
+}  // namespace
+
+SUNLinearSolver make_block_triangular_linear_solver(sunindextype n, SUNContext context) {
+  // n^2 entries must be countable (the pattern and the LU workspace hold n^2).
+  if (n <= 0 || n > std::numeric_limits<Index>::max() / n) return nullptr;
+  SUNLinearSolver s = SUNLinSolNewEmpty(context);
+  if (s == nullptr) return nullptr;
+  try {
+    s->content = new Content(n);
+  } catch (const std::exception&) {  // std::bad_alloc, std::length_error: too large
+    SUNLinSolFreeEmpty(s);
+    return nullptr;
+  }
+  s->ops->gettype = get_type;
+  s->ops->getid = get_id;
+  s->ops->initialize = initialize;
+  s->ops->setup = setup;
+  s->ops->solve = solve;
+  s->ops->lastflag = last_flag;
+  s->ops->space = space;
+  s->ops->free = free_solver;
+  return s;
+}
+
+BlockTriangularStats block_triangular_stats(SUNLinearSolver s) {
+  assert(s != nullptr && s->ops->setup == setup);  // made by make_block_triangular_linear_solver
+  return content_of(s)->stats;
+}
+
+}  // namespace rlvsim
