@@ -72,11 +72,19 @@ Eigen::Matrix3d AscentGuidance::C_launch_ned_from_lpi(double launch_azimuth_rad)
 
 Eigen::Vector3d AscentGuidance::omega_body_commanded(double ts, double h, const LaunchFrame& launch_frame,
                                                      AscentGuidanceMode mode) const {
+  return omega_body_commanded(ts, h, launch_frame, mode, C_body_from_eci_commanded(ts, h, launch_frame, mode));
+}
+
+Eigen::Vector3d AscentGuidance::omega_body_commanded(double ts, double h, const LaunchFrame& launch_frame,
+                                                     AscentGuidanceMode mode, const Eigen::Matrix3d& C) const {
   constexpr double dt = 0.05;  // [s]
   const double t_minus = std::max(ts - dt, 0.0);
-  const Eigen::Matrix3d C = C_body_from_eci_commanded(ts, h, launch_frame, mode);
-  const Eigen::Matrix3d Cp = C_body_from_eci_commanded(ts + dt, h, launch_frame, mode);
-  const Eigen::Matrix3d Cm = C_body_from_eci_commanded(t_minus, h, launch_frame, mode);
+  // C_body_from_eci_commanded's product, in its order, with its constant factor taken once.
+  const Eigen::Matrix3d C_launch_ned_from_lpi_now = C_launch_ned_from_lpi(launch_frame.azimuth_rad());
+  const Eigen::Matrix3d Cp =
+      C_body_from_launch_ned(ts + dt, h, mode) * C_launch_ned_from_lpi_now * launch_frame.C_lpi_from_eci();
+  const Eigen::Matrix3d Cm =
+      C_body_from_launch_ned(t_minus, h, mode) * C_launch_ned_from_lpi_now * launch_frame.C_lpi_from_eci();
   const Eigen::Matrix3d W = -(Cp - Cm) / (ts + dt - t_minus) * C.transpose();
   return {0.5 * (W(2, 1) - W(1, 2)), 0.5 * (W(0, 2) - W(2, 0)), 0.5 * (W(1, 0) - W(0, 1))};
 }

@@ -112,6 +112,11 @@ class AscentGuidance {
   /// below the knot spacing of any steering table (seconds).
   Eigen::Vector3d omega_body_commanded(double time_since_liftoff_s, double altitude_m,
                                        const LaunchFrame& launch_frame, AscentGuidanceMode mode) const;
+  /// The same given C_body_from_eci_commanded at (time_since_liftoff_s,
+  /// altitude_m, mode) (bit for bit the overload above, one attitude fewer).
+  Eigen::Vector3d omega_body_commanded(double time_since_liftoff_s, double altitude_m,
+                                       const LaunchFrame& launch_frame, AscentGuidanceMode mode,
+                                       const Eigen::Matrix3d& C_body_from_eci) const;
 
   /// g-function of the end of the vertical rise [s or m]: x - vertical_rise_end.
   double g_end_of_vertical_rise(double time_since_liftoff_s, double altitude_m) const;

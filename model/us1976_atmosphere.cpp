@@ -292,7 +292,15 @@ US1976Atmosphere::US1976Atmosphere(US1976AtmosphereConfig config) : config_(conf
   if (std::abs(end) > 3.0 * std::abs(last)) end = 3.0 * last;
   ratio_slope_per_m_[kRatioNodes - 1] = end;
 
-  build_upper_tables();
+  // The tables above 86 km depend on the standard's constants alone (not on
+  // the config): built once per process (a Monte Carlo campaign constructs an
+  // atmosphere per run; building them was 100 M instructions a time) and
+  // copied into every instance. Thread-safe static initialisation.
+  static const std::vector<UpperInterval> shared_upper = [this] {
+    build_upper_tables();
+    return upper_;
+  }();
+  upper_ = shared_upper;
 }
 
 void US1976Atmosphere::build_upper_tables() {

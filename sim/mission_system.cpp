@@ -240,8 +240,8 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
     // Commanded body rate of the steering programme, fed to the autopilot so
     // that its rate loop does not oppose the programmed turn.
     if (!on_pad) {
-      s.omega_cmd_body =
-          ascent_guidance_.omega_body_commanded(s.time_since_liftoff_s, f.geodetic.altitude_m, launch_frame_, gm);
+      s.omega_cmd_body = ascent_guidance_.omega_body_commanded(s.time_since_liftoff_s, f.geodetic.altitude_m,
+                                                               launch_frame_, gm, s.C_cmd_body_from_eci);
     }
   } else {
     s.descent_inputs = descent_inputs(s);

@@ -228,7 +228,7 @@ RhsStatus PointMassMissionSystem::evaluate(double t, std::span<const double> y, 
         ascent_guidance_.C_body_from_eci_commanded(s.time_since_liftoff_s, f.geodetic.altitude_m, launch_frame_, gm);
     s.omega_cmd_body = on_pad ? Eigen::Vector3d(s.C_cmd_body_from_eci * environment_.omega_earth_eci())
                               : ascent_guidance_.omega_body_commanded(s.time_since_liftoff_s, f.geodetic.altitude_m,
-                                                                      launch_frame_, gm);
+                                                                      launch_frame_, gm, s.C_cmd_body_from_eci);
   } else {
     s.descent_inputs = descent_inputs(s);
     s.descent_command = descent_guidance_.command(s.descent_inputs, mode_.bank_side);
