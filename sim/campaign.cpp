@@ -237,6 +237,19 @@ const std::vector<CampaignOutputSpec>& campaign_output_specs() {
 
 Campaign make_campaign(nlohmann::json config, std::string base_directory, DispersionSpec spec) {
   if (config.is_object()) config.erase("dispersion");
+  // The campaign's solver settings: every run's, the nominal's and the file's
+  // (attribute "solver"). A setting the solver refuses is the spec's error:
+  // refused here, before any run (other config errors fail the runs, below).
+  if (config.is_object() && !spec.solver.empty()) {
+    config["solver"].merge_patch(spec.solver);
+    try {
+      static_cast<void>(parse_config(config, base_directory));
+    } catch (const ConfigError& e) {
+      if (e.path().rfind("/solver", 0) == 0) {
+        throw ConfigError(e.path(), e.message() + " (set by the dispersion section's \"solver\")");
+      }
+    }
+  }
   check_dispersion_paths(config, base_directory, spec);
   Campaign c{std::move(config), std::move(base_directory), std::move(spec), {}, campaign_output_specs()};
   try {

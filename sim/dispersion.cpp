@@ -127,10 +127,14 @@ std::string to_string(DispersionMode m) {
 }
 
 DispersionSpec parse_dispersion(const ConfigNode& node) {
-  node.expect_only({"runs", "base_seed", "parameters", "correlations", "description", "provenance"});
+  node.expect_only({"runs", "base_seed", "parameters", "correlations", "solver", "description", "provenance"});
   DispersionSpec spec;
   spec.source = node.json();
   spec.runs = node.integer("runs", 100);
+  if (node.has("solver")) {
+    spec.solver = node.object("solver").json();
+    spec.solver.erase("description");  // the reason for the settings, not a setting
+  }
   if (spec.runs <= 0) throw ConfigError(node.path() + "/runs", "expected a positive number of runs");
   if (node.has("base_seed")) {
     const nlohmann::json& s = node.json().at("base_seed");

@@ -17,6 +17,11 @@
 //                                  nominal) | "offset" (add to the nominal); default "set"
 //                    description   optional text } ]
 //     correlations [ {a, b: parameter indices, rho in [-1, 1]} ]   optional
+//     solver      object merged (RFC 7386) into the mission's /solver for every
+//                 run of the campaign, the nominal included, e.g.
+//                 {"rtol": 1e-6}: a campaign's statistics need less accuracy
+//                 per run than a reference trajectory (make_campaign); its
+//                 "description" (why) is not merged            optional
 //     description, provenance   optional text
 //   }
 //
@@ -109,6 +114,7 @@ struct DispersionSpec {
   std::vector<DispersionParameter> parameters;
   std::vector<DispersionCorrelation> correlations;
   Eigen::MatrixXd cholesky;  ///< lower-triangular L with L L^T = R (identity without correlations)
+  nlohmann::json solver = nlohmann::json::object();  ///< merged into /solver of every run (empty: none)
   nlohmann::json source;     ///< the section as read
 };
 

@@ -18,6 +18,7 @@
 #include "io/config_reader.h"
 #include "sim/campaign.h"
 #include "sim/campaign_file.h"
+#include "sim/sim_config.h"
 #include "tests/test_temp_dir.h"
 
 namespace rlvsim {
@@ -163,6 +164,22 @@ TEST_CASE("a run made impossible by its dispersion is a row with its error, and 
   CHECK(failed < 4);
   const std::string path = (test::temp_dir() / "campaign_failed.h5").string();
   CHECK_NOTHROW(write_campaign_file(path, c, r));
+}
+
+TEST_CASE("the spec's solver section is every run's /solver, the nominal's and the file's") {
+  const Campaign c = point_mass_campaign(R"({"dispersion": {"solver": {"rtol": 1e-6}, "parameters": [
+    {"path": "/mission/motor/thrust_scale", "distribution": "normal", "mean": 1.0, "sigma": 0.01}]}})");
+  CHECK(c.config.at("solver").at("rtol") == 1e-6);
+  const nlohmann::json nominal = read_json_file(kDataDir + "/mission.json");
+  for (const auto& item : nominal.at("solver").items()) {  // the other settings are the mission's
+    if (item.key() != "rtol") CHECK(c.config.at("solver").at(item.key()) == item.value());
+  }
+  CHECK(parse_config(c.config, kDataDir).solver.rtol == 1e-6);
+  // A setting the solver does not take is refused before any run, naming its path.
+  CHECK_THROWS_WITH_AS(point_mass_campaign(R"({"dispersion": {"solver": {"rtol": -1}, "parameters": [
+    {"path": "/mission/motor/thrust_scale", "distribution": "normal", "mean": 1.0, "sigma": 0.01}]}})"),
+                       doctest::Contains("/solver/rtol"), ConfigError);
+  CHECK_THROWS_AS(point_mass_campaign(R"({"dispersion": {"solver": 1e-6, "parameters": []}})"), ConfigError);
 }
 
 TEST_CASE("a dispersion path that the mission config does not have fails before any run") {
