@@ -41,6 +41,8 @@ const T& at(const std::vector<T>& v, Index i) {
 struct Content {
   explicit Content(Index size)
       : n(size),
+        words((size + 63) / 64),
+        mask(sized<std::uint64_t>(size * ((size + 63) / 64))),
         pattern_start(sized<Index>(size + 1)),
         pattern_rows(sized<Index>(size * size)),
         dfs_index(sized<Index>(size)),
@@ -54,14 +56,21 @@ struct Content {
         block_start(sized<Index>(size + 1)),
         lu_start(sized<Index>(size + 1)),
         lu(sized<double>(size * size)),
+        lu_source(sized<Index>(size * size)),
+        lu_target(sized<Index>(size * size)),
         pivots(sized<Index>(size)),
+        rhs_row(sized<Index>(size)),
         offdiag_start(sized<Index>(size + 1)),
         offdiag_fill(sized<Index>(size)),
         offdiag_column(sized<Index>(std::max<Index>(1, size * (size - 1) / 2))),
         offdiag_value(sized<double>(std::max<Index>(1, size * (size - 1) / 2))),
+        offdiag_source(sized<Index>(std::max<Index>(1, size * (size - 1) / 2))),
         work(sized<double>(size)) {}
 
   Index n;
+  Index words;  ///< 64-bit words of one column's pattern mask
+  // The last analysed pattern: bit r % 64 of mask[j * words + r / 64] is M(r,j) != 0.0 [n * words].
+  std::vector<std::uint64_t> mask;
   // Pattern, by column (the transposed graph): the rows i with M(i,j) != 0 of
   // column j are pattern_rows[pattern_start[j] .. pattern_start[j+1]) [n^2].
   std::vector<Index> pattern_start, pattern_rows;
@@ -75,18 +84,29 @@ struct Content {
   // block_start[k] .. block_start[k+1), its LU lu[lu_start[k] ..) [n^2 doubles].
   std::vector<Index> perm, position, block_of, block_start, lu_start;
   std::vector<double> lu;
+  // The entries of M in the blocks: lu[lu_target[e]] = M's data[lu_source[e]]
+  // for e < lu_entries, every other entry of the LU workspace zero [n^2 each].
+  std::vector<Index> lu_source, lu_target;
   std::vector<Index> pivots;  ///< pivots[p]: the row (local to its block) swapped with local row p
+  /// The block's row swaps applied to the permuted rows: the right-hand side
+  /// of permuted row rhs_row[p] is entry p of the swapped one (solve reads it
+  /// there, so that it swaps nothing).
+  std::vector<Index> rhs_row;
   // Off-diagonal entries, CSR by permuted row p: offdiag_start[p] ..
   // offdiag_start[p+1); columns in permuted order, ascending within a row. An
   // entry pairs two states of different blocks, in one direction only (the
   // form is triangular), so there are at most n (n - 1) / 2.
   std::vector<Index> offdiag_start, offdiag_fill, offdiag_column;
   std::vector<double> offdiag_value;
+  std::vector<Index> offdiag_source;  ///< offdiag_value[s] = M's data[offdiag_source[s]]
   std::vector<double> work;  ///< the permuted right-hand side, then the permuted solution
 
   Index blocks = 0;
+  Index lu_entries = 0;       ///< entries of M inside the blocks
+  Index offdiag_entries = 0;  ///< entries of M outside them
+  bool analysed = false;      ///< mask and everything derived from it describe the last valid setup's pattern
   bool factored = false;  ///< the last setup succeeded: solve may use its factors
-  BlockTriangularStats stats{0, 0, 0, 0};
+  BlockTriangularStats stats{0, 0, 0, 0, 0};
   sunindextype last_flag = 0;
 };
 
@@ -105,6 +125,20 @@ std::uint64_t nonzero_bits(const double* column, Index count) {
   // unordered-or-unequal compares, the low halves of their 64-bit lanes
   // shuffled together, one mask of the four sign bits.
   const __m128d zero = _mm_setzero_pd();
+  // Sixteen entries a step: the four-entry masks of 32-bit lanes packed
+  // (saturating: all ones stay all ones) to 16 then 8 bits an entry, one
+  // byte mask of 16 entries.
+  auto four_lanes = [zero](const double* x) {
+    const __m128 low = _mm_castpd_ps(_mm_cmpneq_pd(_mm_loadu_pd(x), zero));
+    const __m128 high = _mm_castpd_ps(_mm_cmpneq_pd(_mm_loadu_pd(x + 2), zero));
+    return _mm_castps_si128(_mm_shuffle_ps(low, high, _MM_SHUFFLE(2, 0, 2, 0)));
+  };
+  for (; r + 16 <= count; r += 16) {
+    const __m128i first = _mm_packs_epi32(four_lanes(column + r), four_lanes(column + r + 4));
+    const __m128i second = _mm_packs_epi32(four_lanes(column + r + 8), four_lanes(column + r + 12));
+    const int sixteen = _mm_movemask_epi8(_mm_packs_epi16(first, second));
+    bits |= static_cast<std::uint64_t>(static_cast<unsigned>(sixteen)) << r;
+  }
   for (; r + 4 <= count; r += 4) {
     const __m128 low = _mm_castpd_ps(_mm_cmpneq_pd(_mm_loadu_pd(column + r), zero));
     const __m128 high = _mm_castpd_ps(_mm_cmpneq_pd(_mm_loadu_pd(column + r + 2), zero));
@@ -116,21 +150,40 @@ std::uint64_t nonzero_bits(const double* column, Index count) {
   return bits;
 }
 
-/// Lists the rows of each column with a nonzero entry, diagonal included (a
-/// self-loop changes nothing in Tarjan), 64 rows at a time: one bit mask,
-/// then its set bits.
-void read_pattern(Content& c, const double* a) {
+/// Stores the pattern of a in the mask, 64 rows a word; true when it differs
+/// from the mask's previous content (or there was none: not analysed).
+bool update_mask(Content& c, const double* a) {
   const Index n = c.n;
+  const Index words = c.words;
+  std::uint64_t* mask = c.mask.data();
+  bool changed = !c.analysed;
+  for (Index j = 0; j < n; ++j) {
+    const double* column = a + j * n;
+    for (Index w = 0; w < words; ++w) {
+      const Index base = w * 64;
+      const std::uint64_t bits = nonzero_bits(column + base, std::min<Index>(64, n - base));
+      std::uint64_t& stored = mask[j * words + w];
+      changed |= stored != bits;
+      stored = bits;
+    }
+  }
+  return changed;
+}
+
+/// Lists the rows of each column with a nonzero entry, diagonal included (a
+/// self-loop changes nothing in Tarjan), from the mask: its set bits.
+void read_pattern(Content& c) {
+  const Index n = c.n;
+  const Index words = c.words;
+  const std::uint64_t* mask = c.mask.data();
   Index* start = c.pattern_start.data();
   Index* rows = c.pattern_rows.data();
   Index count = 0;
   for (Index j = 0; j < n; ++j) {
     start[j] = count;
-    const double* column = a + j * n;
-    for (Index base = 0; base < n; base += 64) {
-      for (std::uint64_t bits = nonzero_bits(column + base, std::min<Index>(64, n - base)); bits != 0;
-           bits &= bits - 1) {
-        rows[count++] = base + std::countr_zero(bits);
+    for (Index w = 0; w < words; ++w) {
+      for (std::uint64_t bits = mask[j * words + w]; bits != 0; bits &= bits - 1) {
+        rows[count++] = w * 64 + std::countr_zero(bits);
       }
     }
   }
@@ -259,13 +312,13 @@ void order_blocks(Content& c) {
 
 // ---- 3./4. Gather the blocks and the off-diagonal entries -------------------
 
-/// Scatters the nonzero entries, columns in permuted order: an entry of the
-/// column's own block into that block's contiguous column-major workspace
-/// (zero-filled first), any other entry (its row is then in a later block:
-/// the order is topological) counted for its permuted row of the off-diagonal
-/// CSR; then places the off-diagonal entries in a second pass, so that each
-/// row's columns ascend.
-void gather(Content& c, const double* a) {
+/// Where each nonzero entry goes, columns in permuted order: an entry of the
+/// column's own block to its place in that block's contiguous column-major
+/// workspace (lu_source, lu_target), any other entry (its row is then in a
+/// later block: the order is topological) counted for its permuted row of the
+/// off-diagonal CSR; then the off-diagonal entries are placed in a second
+/// pass, so that each row's columns ascend. Depends on the pattern only.
+void place_entries(Content& c) {
   const Index n = c.n;
   const Index* perm = c.perm.data();
   const Index* position = c.position.data();
@@ -274,34 +327,35 @@ void gather(Content& c, const double* a) {
   const Index* lu_start = c.lu_start.data();
   const Index* pattern_start = c.pattern_start.data();
   const Index* rows = c.pattern_rows.data();
-  double* lu = c.lu.data();
+  Index* lu_source = c.lu_source.data();
+  Index* lu_target = c.lu_target.data();
   Index* row_start = c.offdiag_start.data();
   std::fill(row_start, row_start + n + 1, Index{0});
+  Index entries = 0;
   for (Index q = 0; q < n; ++q) {
     const Index j = perm[q];
     const Index k = block_of[j];
     const Index first = block_start[k];
     const Index size = block_start[k + 1] - first;
-    double* target = lu + lu_start[k] + (q - first) * size;
-    // Column by column, not the whole workspace at once: a fill of the whole
-    // (10 kB for a block of 35) becomes memset's `rep stosb`, which callgrind
-    // counts as one instruction per byte.
-    std::fill(target, target + size, 0.0);
-    const double* source = a + j * n;
+    const Index target = lu_start[k] + (q - first) * size - first;
     for (Index e = pattern_start[j]; e < pattern_start[j + 1]; ++e) {
       const Index i = rows[e];
       if (block_of[i] == k) {
-        target[position[i] - first] = source[i];
+        lu_source[entries] = j * n + i;
+        lu_target[entries] = target + position[i];
+        ++entries;
       } else {
         ++row_start[position[i] + 1];
       }
     }
   }
+  c.lu_entries = entries;
   for (Index p = 0; p < n; ++p) row_start[p + 1] += row_start[p];
+  c.offdiag_entries = row_start[n];
   Index* fill = c.offdiag_fill.data();
   std::copy(row_start, row_start + n, fill);
   Index* column = c.offdiag_column.data();
-  double* value = c.offdiag_value.data();
+  Index* source = c.offdiag_source.data();
   for (Index q = 0; q < n; ++q) {
     const Index j = perm[q];
     for (Index e = pattern_start[j]; e < pattern_start[j + 1]; ++e) {
@@ -309,10 +363,33 @@ void gather(Content& c, const double* a) {
       if (block_of[i] != block_of[j]) {
         const Index slot = fill[position[i]]++;
         column[slot] = q;
-        value[slot] = a[j * n + i];
+        source[slot] = j * n + i;
       }
     }
   }
+}
+
+/// The values of a in their places: each block's workspace zero, then its
+/// entries, and the off-diagonal values.
+void gather(Content& c, const double* a) {
+  const Index* block_start = c.block_start.data();
+  const Index* lu_start = c.lu_start.data();
+  double* lu = c.lu.data();
+  for (Index k = 0; k < c.blocks; ++k) {
+    const Index size = block_start[k + 1] - block_start[k];
+    // Column by column, not the whole workspace at once: a fill of the whole
+    // (10 kB for a block of 35) becomes memset's `rep stosb`, which callgrind
+    // counts as one instruction per byte.
+    for (double* target = lu + lu_start[k]; target < lu + lu_start[k + 1]; target += size) {
+      std::fill(target, target + size, 0.0);
+    }
+  }
+  const Index* lu_source = c.lu_source.data();
+  const Index* lu_target = c.lu_target.data();
+  for (Index e = 0; e < c.lu_entries; ++e) lu[lu_target[e]] = a[lu_source[e]];
+  const Index* source = c.offdiag_source.data();
+  double* value = c.offdiag_value.data();
+  for (Index s = 0; s < c.offdiag_entries; ++s) value[s] = a[source[s]];
 }
 
 // ---- LU with row partial pivoting (Golub & Van Loan alg. 3.4.1) -------------
@@ -346,26 +423,47 @@ void subtract_scaled_2(double* __restrict y, double y_factor, double* __restrict
   }
 }
 
-/// The rank-1 update of step k: columns j > k less l_k u_kj, two columns at a
-/// time. A zero u_kj changes nothing (x - l * 0 = x for a finite multiplier l)
-/// and is skipped: the big block stays sparse in part, fill-in notwithstanding.
+/// The same for four columns: they share the loads of x.
+void subtract_scaled_4_columns(double* __restrict y0, double f0, double* __restrict y1, double f1,
+                               double* __restrict y2, double f2, double* __restrict y3, double f3,
+                               const double* __restrict x, Index length) {
+  for (Index i = 0; i < length; ++i) {
+    y0[i] -= x[i] * f0;
+    y1[i] -= x[i] * f1;
+    y2[i] -= x[i] * f2;
+    y3[i] -= x[i] * f3;
+  }
+}
+
+/// The rank-1 update of step k: columns j > k less l_k u_kj, four columns at
+/// a time (then two, then one). A zero u_kj changes nothing (x - l * 0 = x
+/// for a finite multiplier l) and is skipped: the big block stays sparse in
+/// part, fill-in notwithstanding. Each column's update is its own: grouping
+/// the columns changes no operation.
 void update_trailing(double* a, Index size, Index k) {
   const double* l = a + k * size + k + 1;
   const Index length = size - k - 1;
-  Index j = k + 1;
-  for (; j + 1 < size; j += 2) {
-    double* y = a + j * size;
-    double* z = y + size;
-    const double u_y = y[k], u_z = z[k];
-    if (u_y != 0.0 && u_z != 0.0) {
-      subtract_scaled_2(y + k + 1, u_y, z + k + 1, u_z, l, length);
-    } else if (u_y != 0.0) {
-      subtract_scaled(y + k + 1, l, u_y, length);
-    } else if (u_z != 0.0) {
-      subtract_scaled(z + k + 1, l, u_z, length);
+  double* y[4];
+  double u[4];
+  int pending = 0;
+  for (Index j = k + 1; j < size; ++j) {
+    double* column = a + j * size;
+    if (column[k] == 0.0) continue;
+    y[pending] = column + k + 1;
+    u[pending] = column[k];
+    if (++pending == 4) {
+      subtract_scaled_4_columns(y[0], u[0], y[1], u[1], y[2], u[2], y[3], u[3], l, length);
+      pending = 0;
     }
   }
-  if (j < size && a[j * size + k] != 0.0) subtract_scaled(a + j * size + k + 1, l, a[j * size + k], length);
+  if (pending == 3) {
+    subtract_scaled_2(y[0], u[0], y[1], u[1], l, length);
+    subtract_scaled(y[2], l, u[2], length);
+  } else if (pending == 2) {
+    subtract_scaled_2(y[0], u[0], y[1], u[1], l, length);
+  } else if (pending == 1) {
+    subtract_scaled(y[0], l, u[0], length);
+  }
 }
 
 /// Factors the column-major size x size block a in place (L unit lower below
@@ -388,33 +486,115 @@ Index factor_block(double* a, Index size, Index* pivots) {
   return -1;
 }
 
-/// r = (LU)^-1 P r for one factored block: the row swaps in order, then the
-/// unit lower and the upper triangular solves by columns (denseGETRS' order).
-void solve_block(const double* lu, Index size, const Index* pivots, double* r) {
-  for (Index k = 0; k < size; ++k) {
-    if (pivots[k] != k) std::swap(r[k], r[pivots[k]]);
-  }
-  for (Index k = 0; k + 1 < size; ++k) {
-    subtract_scaled(r + k + 1, lu + k * size + k + 1, r[k], size - k - 1);
-  }
-  for (Index k = size - 1; k >= 0; --k) {
-    r[k] /= lu[k * size + k];
-    subtract_scaled(r, lu + k * size, r[k], k);
-  }
+/// y[0, length) = (y - x * x_factor) - w * w_factor: two steps of
+/// subtract_scaled on one y, in that order, each y[i] rounded as by the two
+/// calls, with one pass over y.
+void subtract_scaled_twice(double* __restrict y, const double* __restrict x, double x_factor,
+                           const double* __restrict w, double w_factor, Index length) {
+  for (Index i = 0; i < length; ++i) y[i] = (y[i] - x[i] * x_factor) - w[i] * w_factor;
 }
 
-/// Factors every block in solve order; false (and last_flag) at the first
-/// exact zero pivot.
+/// y[0, length) = (((y - x0 f0) - x1 f1) - x2 f2) - x3 f3: four steps of
+/// subtract_scaled on one y, in that order, with one pass over y.
+void subtract_scaled_4(double* __restrict y, const double* __restrict x0, double f0,
+                       const double* __restrict x1, double f1, const double* __restrict x2, double f2,
+                       const double* __restrict x3, double f3, Index length) {
+  for (Index i = 0; i < length; ++i) y[i] = (((y[i] - x0[i] * f0) - x1[i] * f1) - x2[i] * f2) - x3[i] * f3;
+}
+
+/// r = (LU)^-1 r for one factored block whose row swaps r has had already
+/// (rhs_row): the unit lower and the upper triangular solves by columns
+/// (denseGETRS' order), four (then two, then one) columns a pass: each entry
+/// of r sees the same operations in the same order as with one column a pass.
+void solve_block(const double* lu, Index size, double* r) {
+  // Forward, columns k .. k + 3: first the entries k + 1 .. k + 3 (the small
+  // triangle, each less its terms in column order), then those below.
+  Index k = 0;
+  for (; k + 4 < size; k += 4) {
+    const double* l0 = lu + k * size;
+    const double* l1 = l0 + size;
+    const double* l2 = l1 + size;
+    const double* l3 = l2 + size;
+    r[k + 1] -= l0[k + 1] * r[k];
+    r[k + 2] = (r[k + 2] - l0[k + 2] * r[k]) - l1[k + 2] * r[k + 1];
+    r[k + 3] = ((r[k + 3] - l0[k + 3] * r[k]) - l1[k + 3] * r[k + 1]) - l2[k + 3] * r[k + 2];
+    subtract_scaled_4(r + k + 4, l0 + k + 4, r[k], l1 + k + 4, r[k + 1], l2 + k + 4, r[k + 2], l3 + k + 4,
+                      r[k + 3], size - k - 4);
+  }
+  for (; k + 2 < size; k += 2) {
+    const double* l0 = lu + k * size;
+    const double* l1 = l0 + size;
+    r[k + 1] -= l0[k + 1] * r[k];
+    subtract_scaled_twice(r + k + 2, l0 + k + 2, r[k], l1 + k + 2, r[k + 1], size - k - 2);
+  }
+  if (k + 1 < size) subtract_scaled(r + k + 1, lu + k * size + k + 1, r[k], size - k - 1);
+  // Backward, columns k .. k - 3 from the last: the same grouping.
+  for (k = size - 1; k >= 3; k -= 4) {
+    const double* u3 = lu + k * size;
+    const double* u2 = u3 - size;
+    const double* u1 = u2 - size;
+    const double* u0 = u1 - size;
+    r[k] /= u3[k];
+    r[k - 1] -= u3[k - 1] * r[k];
+    r[k - 1] /= u2[k - 1];
+    r[k - 2] = (r[k - 2] - u3[k - 2] * r[k]) - u2[k - 2] * r[k - 1];
+    r[k - 2] /= u1[k - 2];
+    r[k - 3] = ((r[k - 3] - u3[k - 3] * r[k]) - u2[k - 3] * r[k - 1]) - u1[k - 3] * r[k - 2];
+    r[k - 3] /= u0[k - 3];
+    subtract_scaled_4(r, u3, r[k], u2, r[k - 1], u1, r[k - 2], u0, r[k - 3], k - 3);
+  }
+  for (; k >= 1; k -= 2) {
+    const double* u1 = lu + k * size;
+    const double* u0 = u1 - size;
+    r[k] /= u1[k];
+    r[k - 1] -= u1[k - 1] * r[k];
+    r[k - 1] /= u0[k - 1];
+    subtract_scaled_twice(r, u1, r[k], u0, r[k - 1], k - 1);
+  }
+  if (k == 0) r[0] /= lu[0];
+}
+
+/// factor_block of a 2 x 2 block, its operations in their order: the pivot
+/// (the second row only if strictly larger), the swap, the multiplier, the
+/// update unless u_01 is zero, the second pivot.
+Index factor_pair(double* a, Index* pivots) {
+  const Index p = std::abs(a[1]) > std::abs(a[0]) ? 1 : 0;
+  pivots[0] = p;
+  if (a[p] == 0.0) return 0;
+  if (p != 0) {
+    std::swap(a[0], a[1]);
+    std::swap(a[2], a[3]);
+  }
+  a[1] /= a[0];
+  if (a[2] != 0.0) a[3] -= a[1] * a[2];
+  pivots[1] = 1;
+  return a[3] == 0.0 ? 1 : -1;
+}
+
+/// Factors every block in solve order, and records each block's row swaps
+/// as rhs_row; false (and last_flag) at the first exact zero pivot.
 bool factor_blocks(Content& c) {
   for (Index k = 0; k < c.blocks; ++k) {
     const Index first = at(c.block_start, k);
     const Index size = at(c.block_start, k + 1) - first;
-    const Index zero = factor_block(c.lu.data() + at(c.lu_start, k), size,
-                                    c.pivots.data() + first);
+    double* a = c.lu.data() + at(c.lu_start, k);
+    Index* pivots = c.pivots.data() + first;
+    Index zero = -1;
+    if (size == 1) {  // factor_block of a singleton: no multiplier, no update
+      pivots[0] = 0;
+      if (a[0] == 0.0) zero = 0;
+    } else if (size == 2) {
+      zero = factor_pair(a, pivots);
+    } else {
+      zero = factor_block(a, size, pivots);
+    }
     if (zero >= 0) {
       c.last_flag = at(c.perm, first + zero) + 1;
       return false;
     }
+    Index* rows = c.rhs_row.data() + first;
+    for (Index i = 0; i < size; ++i) rows[i] = first + i;
+    for (Index i = 0; i < size; ++i) std::swap(rows[i], rows[pivots[i]]);
   }
   return true;
 }
@@ -438,10 +618,15 @@ int setup(SUNLinearSolver s, SUNMatrix a) {
   }
   const double* data = SUNDenseMatrix_Data(a);
   ++c->stats.setups;
-  read_pattern(*c, data);
-  c->stats.nonzeros = static_cast<int>(at(c->pattern_start, c->n));
-  find_components(*c);
-  order_blocks(*c);
+  if (update_mask(*c, data)) {  // a new pattern: analyse it (else the last analysis holds)
+    read_pattern(*c);
+    c->stats.nonzeros = static_cast<int>(at(c->pattern_start, c->n));
+    find_components(*c);
+    order_blocks(*c);
+    place_entries(*c);
+    c->analysed = true;
+    ++c->stats.analyses;
+  }
   gather(*c, data);
   if (!factor_blocks(*c)) return SUNLS_LUFACT_FAIL;  // recoverable, as SUNLinSol_Dense
   c->factored = true;
@@ -460,21 +645,36 @@ int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
   const Index n = c->n;
   const Index* perm = c->perm.data();
   double* r = c->work.data();
+  // b is read, block by block, before x is written at the end: x and b may alias.
   const double* b_data = N_VGetArrayPointer(b);
-  for (Index p = 0; p < n; ++p) r[p] = b_data[perm[p]];  // before x is written: x and b may alias
   const Index* row_start = c->offdiag_start.data();
   const Index* column = c->offdiag_column.data();
   const double* value = c->offdiag_value.data();
+  const Index* block_start = c->block_start.data();
+  const Index* lu_start = c->lu_start.data();
+  const double* lu = c->lu.data();
+  const Index* rhs_row = c->rhs_row.data();
   for (Index k = 0; k < c->blocks; ++k) {
-    const Index first = at(c->block_start, k);
-    const Index last = at(c->block_start, k + 1);
+    const Index first = block_start[k];
+    const Index last = block_start[k + 1];
     for (Index p = first; p < last; ++p) {
-      double sum = r[p];
-      for (Index e = row_start[p]; e < row_start[p + 1]; ++e) sum -= value[e] * r[column[e]];
+      const Index row = rhs_row[p];  // the block's row swaps, applied as r is read
+      double sum = b_data[perm[row]];
+      for (Index e = row_start[row]; e < row_start[row + 1]; ++e) sum -= value[e] * r[column[e]];
       r[p] = sum;
     }
-    solve_block(c->lu.data() + at(c->lu_start, k), last - first,
-                c->pivots.data() + first, r + first);
+    const double* block_lu = lu + lu_start[k];
+    double* block_r = r + first;
+    if (last - first == 1) {  // solve_block of a singleton: one division
+      block_r[0] /= block_lu[0];
+    } else if (last - first == 2) {  // solve_block of a pair, its operations in their order
+      block_r[1] -= block_lu[1] * block_r[0];
+      block_r[1] /= block_lu[3];
+      block_r[0] -= block_lu[2] * block_r[1];
+      block_r[0] /= block_lu[0];
+    } else {
+      solve_block(block_lu, last - first, block_r);
+    }
   }
   double* x_data = N_VGetArrayPointer(x);
   for (Index p = 0; p < n; ++p) x_data[perm[p]] = r[p];
@@ -492,9 +692,11 @@ int space(SUNLinearSolver s, long* real_words, long* integer_words) {
   for (const std::vector<Index>* v :
        {&c->pattern_start, &c->pattern_rows, &c->dfs_index, &c->lowlink, &c->tarjan_stack,
         &c->call_vertex, &c->call_edge, &c->perm, &c->position, &c->block_of, &c->block_start,
-        &c->lu_start, &c->pivots, &c->offdiag_start, &c->offdiag_fill, &c->offdiag_column}) {
+        &c->lu_start, &c->lu_source, &c->lu_target, &c->pivots, &c->rhs_row, &c->offdiag_start, &c->offdiag_fill,
+        &c->offdiag_column, &c->offdiag_source}) {
     integers += v->size();
   }
+  integers += c->mask.size();  // 64-bit words, as an Index
   *real_words = static_cast<long>(reals);
   *integer_words = static_cast<long>(integers);
   return SUNLS_SUCCESS;

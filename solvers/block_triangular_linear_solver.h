@@ -16,9 +16,13 @@
 //
 // Method, at every setup (the pattern may change from one setup to the next):
 //   1. pattern: the entries of M that are != 0.0 (a NaN counts as nonzero,
-//      -0.0 as zero), listed by column from a bit mask of 64 rows (SSE2
-//      compares, four entries a step, where available); graph: edge i -> j
-//      when M(i,j) != 0, i != j ("row i needs x_j");
+//      -0.0 as zero), a bit mask of 64 rows a word (SSE2 compares, sixteen
+//      entries a step, where available), listed by column; graph: edge i -> j
+//      when M(i,j) != 0, i != j ("row i needs x_j"). When the mask equals the
+//      last analysed one (on the mission, almost every setup after the
+//      first), steps 2. and 4.'s placement depend on nothing else and are
+//      kept: the setup only gathers the values into the kept places and
+//      factors, the same arithmetic on the same values as a fresh analysis;
 //   2. strongly connected components by Tarjan's algorithm (R. Tarjan, "Depth-
 //      first search and linear graph algorithms", SIAM J. Comput. 1(2), 1972),
 //      iterative (an explicit stack, no recursion, so no depth limit). Tarjan
@@ -50,12 +54,17 @@
 //      (SUNLS_ILL_INPUT) until a setup succeeds;
 //   4. the off-diagonal entries (row in block k, column in an earlier block)
 //      are stored compactly: CSR by permuted row, each entry its column in
-//      permuted order and its value.
+//      permuted order and its value. The analysis records where each entry
+//      of M goes (block workspace or CSR slot), so that a setup with the same
+//      pattern is a zero fill and one gather.
 // solve(A, x, b): block forward substitution with the last factorisation: for
 //   each block in solve order, r = b_block - sum(offdiag * x_earlier), then
 //   x_block = LU^-1 r (the same row swaps, unit lower and upper triangular
-//   solves as SUNDIALS' denseGETRS). b is copied (permuted) into a work vector
-//   before x is written, so x and b may be the same vector. A is not read.
+//   solves as SUNDIALS' denseGETRS; two columns a pass over r, each entry
+//   seeing the same operations in the same order as one column a pass; a
+//   singleton is one division). b is read (permuted) into a work vector, and
+//   x written from it only at the end, so x and b may be the same vector. A
+//   is not read.
 //
 // Protocol (SUNDIALS 6.4 user guide, "The SUNLinearSolver API"): a direct
 // solver (SUNLINEARSOLVER_DIRECT). setup(A) needs a SUNDenseMatrix
@@ -63,10 +72,11 @@
 // returns SUNLS_ILL_INPUT (last_flag too), as EigenDenseLinearSolver does.
 // Works with any serial N_Vector.
 //
-// No heap allocation after construction: every buffer (pattern, Tarjan's
-// stacks, permutation, block offsets, block LU workspace of n^2 doubles at
-// most, pivots, off-diagonal entries, work vector) is sized once by
-// make_block_triangular_linear_solver; space() reports those words.
+// No heap allocation after construction: every buffer (pattern and its mask,
+// Tarjan's stacks, permutation, block offsets, block LU workspace of n^2
+// doubles at most, the entries' places, pivots, off-diagonal entries, work
+// vector) is sized once by make_block_triangular_linear_solver; space()
+// reports those words.
 
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_linearsolver.h>
@@ -79,13 +89,17 @@ namespace rlvsim {
 SUNLinearSolver make_block_triangular_linear_solver(sunindextype n, SUNContext context);
 
 /// What the solver found. setups: calls of setup with a valid matrix (a
-/// SUNDenseMatrix of size n), a failed factorisation included, cumulative. The
+/// SUNDenseMatrix of size n), a failed factorisation included, cumulative;
+/// analyses: those of them whose pattern differed from the last one analysed
+/// (the first included), which ran the analysis (Tarjan, order, placement);
+/// the rest reused it. The
 /// others are of the last such setup (0 before the first): blocks, the number
 /// of diagonal blocks (strongly connected components); largest_block, the size
 /// of the largest; nonzeros, the entries != 0.0 of the whole matrix, diagonal
 /// included.
 struct BlockTriangularStats {
   long setups;
+  long analyses;
   int blocks;
   int largest_block;
   int nonzeros;

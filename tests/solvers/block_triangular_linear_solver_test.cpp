@@ -387,6 +387,19 @@ TEST_CASE("a singular matrix fails recoverably, naming the first column with a z
     CHECK(SUNLinSolLastFlag(f.solver.get()) == 4);
     CHECK(f.stats().blocks == n);
   }
+  SUBCASE("a singular pair: the second pivot is exactly zero after the row swap") {
+    // Block {1, 4}: rows (1, 2) and (2, 4), rank 1. The pivot is the second
+    // row (2 > 1), the multiplier 1/2, and 2 - 4/2 = 0 in local column 1: state 4.
+    Eigen::MatrixXd a = 2.0 * Eigen::MatrixXd::Identity(n, n);
+    a(1, 1) = 1.0;
+    a(1, 4) = 2.0;
+    a(4, 1) = 2.0;
+    a(4, 4) = 4.0;
+    CHECK(f.setup(a) == SUNLS_LUFACT_FAIL);
+    CHECK(SUNLinSolLastFlag(f.solver.get()) == 5);
+    CHECK(f.stats().blocks == 5);
+    CHECK(f.stats().largest_block == 2);
+  }
   SUBCASE("two equal columns inside an irreducible block, after a row swap") {
     // Block {1, 3, 5} (ascending within the block: local columns 0, 1, 2 are
     // states 1, 3, 5), its local columns 1 and 2 equal; singletons 0, 2, 4
@@ -436,11 +449,13 @@ TEST_CASE("space reports the preallocated words") {
   REQUIRE(SUNLinSolSpace(f.solver.get(), &reals, &integers) == SUNLS_SUCCESS);
   // Reals: LU workspace n^2, off-diagonal values n (n - 1) / 2, work vector n.
   CHECK(reals == n * n + n * (n - 1) / 2 + n);
-  // Integers: the pattern's rows n^2, the off-diagonal columns n (n - 1) / 2,
-  // four offset arrays of n + 1 (pattern columns, blocks, LU workspace,
-  // off-diagonal rows) and ten arrays of n (Tarjan's five, perm, position,
-  // block_of, pivots, the off-diagonal fill cursor).
-  CHECK(integers == n * n + n * (n - 1) / 2 + 4 * (n + 1) + 10 * n);
+  // Integers: the pattern's rows and the block entries' sources and targets
+  // n^2 each, the off-diagonal columns and sources n (n - 1) / 2 each, four
+  // offset arrays of n + 1 (pattern columns, blocks, LU workspace,
+  // off-diagonal rows), eleven arrays of n (Tarjan's five, perm, position,
+  // block_of, pivots, the swapped right-hand side's rows, the off-diagonal
+  // fill cursor) and the pattern mask, one 64-bit word a column for n <= 64.
+  CHECK(integers == 3 * n * n + n * (n - 1) + 4 * (n + 1) + 11 * n + n);
 }
 
 // ---- No allocation -------------------------------------------------------------------
@@ -476,6 +491,149 @@ TEST_CASE("setup and solve allocate nothing, whatever the block structure") {
   }
   CHECK(results[3][0] == SUNLS_LUFACT_FAIL);
   CHECK(results[3][1] == SUNLS_ILL_INPUT);  // no factors to solve with
+}
+
+// ---- Pattern reuse -------------------------------------------------------------------------
+
+/// a with row i scaled by a factor in [0.5, 2] (seeded): the same pattern,
+/// other values, still a column permutation of a row diagonally dominant matrix.
+Eigen::MatrixXd rows_scaled(const Eigen::MatrixXd& a, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> factor(0.5, 2.0);
+  Eigen::MatrixXd scaled = a;
+  for (Eigen::Index i = 0; i < a.rows(); ++i) scaled.row(i) *= factor(rng);
+  return scaled;
+}
+
+/// The solution of a x = b by a new solver, whose only setup analyses a.
+Eigen::VectorXd fresh_solution(const Eigen::MatrixXd& a, const Eigen::VectorXd& b) {
+  Fixture fresh(static_cast<int>(a.rows()));
+  REQUIRE(fresh.solver != nullptr);
+  REQUIRE(fresh.setup(a) == SUNLS_SUCCESS);
+  CHECK(fresh.stats().analyses == 1);
+  return fresh.solve(b);
+}
+
+void check_same_bits(const Eigen::VectorXd& x, const Eigen::VectorXd& expected) {
+  REQUIRE(x.size() == expected.size());
+  int differing = 0;
+  for (Eigen::Index i = 0; i < x.size(); ++i) differing += test::same_bits(x[i], expected[i]) ? 0 : 1;
+  CHECK(differing == 0);
+}
+
+TEST_CASE("a setup with the last pattern reuses its analysis: the same bits as a fresh analysis") {
+  Fixture f(60);
+  REQUIRE(f.solver != nullptr);
+  const Planted first = planted_matrix(1), second = planted_matrix(2);  // test 1's seeds: other patterns
+  REQUIRE(nonzeros(first.a) != nonzeros(second.a));
+  std::mt19937_64 rng(77);  // any seed
+  const Eigen::VectorXd b = random_vector(60, rng);
+  // Where the pattern of `second` has a zero: -0.0 there is still a zero (same pattern).
+  Eigen::Index zero_row = 0, zero_col = 0;
+  while (second.a(zero_row, zero_col) != 0.0) ++zero_row;  // column 0 is mostly zero (10-20 % filled)
+  Eigen::MatrixXd signed_zero = rows_scaled(second.a, 13);
+  signed_zero(zero_row, zero_col) = -0.0;
+  struct Step {
+    Eigen::MatrixXd a;
+    const Planted* planted;
+    long analyses;  ///< cumulative, after this setup
+  };
+  const std::vector<Step> steps{
+      {first.a, &first, 1},                       // the first setup analyses
+      {rows_scaled(first.a, 11), &first, 1},      // same pattern, other values: reused
+      {rows_scaled(first.a, 12), &first, 1},      // and again
+      {second.a, &second, 2},                     // a new pattern: analysed
+      {signed_zero, &second, 2},                  // -0.0 where second has 0.0: reused
+      {first.a, &first, 3},                       // back to the first pattern: analysed again
+  };
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    CAPTURE(k);
+    const Step& step = steps[k];
+    REQUIRE(f.setup(step.a) == SUNLS_SUCCESS);
+    const BlockTriangularStats stats = f.stats();
+    CHECK(stats.setups == static_cast<long>(k + 1));
+    CHECK(stats.analyses == step.analyses);
+    CHECK(stats.blocks == step.planted->blocks);
+    CHECK(stats.largest_block == step.planted->largest);
+    CHECK(stats.nonzeros == nonzeros(step.a));
+    const Eigen::VectorXd x = f.solve(b);
+    CHECK(relative_residual(step.a, x, b) <= residual_bound(60));
+    check_same_bits(x, fresh_solution(step.a, b));
+  }
+}
+
+TEST_CASE("a failed factorisation keeps the analysis: the next setup of its pattern reuses it") {
+  constexpr int n = 6;
+  Fixture f(n);
+  REQUIRE(f.solver != nullptr);
+  // All entries nonzero (one block), rank 1: the second pivot is exactly zero.
+  const Eigen::MatrixXd ones = Eigen::MatrixXd::Ones(n, n);
+  CHECK(f.setup(ones) == SUNLS_LUFACT_FAIL);
+  CHECK(f.stats().analyses == 1);
+  const Eigen::MatrixXd dense = 4.0 * Eigen::MatrixXd::Identity(n, n) + ones;  // the same pattern
+  REQUIRE(f.setup(dense) == SUNLS_SUCCESS);
+  CHECK(f.stats().setups == 2);
+  CHECK(f.stats().analyses == 1);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, 1.0, 6.0);
+  check_same_bits(f.solve(b), fresh_solution(dense, b));
+  // An illegal matrix is no setup: neither counted nor analysed, the factors kept.
+  const SunMatrixHandle wrong = make_dense_matrix(n + 1, f.context.get());
+  CHECK(SUNLinSolSetup(f.solver.get(), wrong.get()) == SUNLS_ILL_INPUT);
+  CHECK(f.stats().setups == 2);
+  CHECK(f.stats().analyses == 1);
+}
+
+// ---- Bit for bit: the documented arithmetic --------------------------------------------------
+
+/// The documented factorisation and solve of one dense block, written plainly
+/// (one column a step): Gaussian elimination with row partial pivoting (the
+/// first largest |a|), multipliers by division, the rank-1 update skipping
+/// u_kj == 0; then the row swaps, the unit lower and the upper triangular
+/// solves by columns.
+Eigen::VectorXd textbook_lu_solve(Eigen::MatrixXd a, Eigen::VectorXd r) {
+  const Eigen::Index n = a.rows();
+  std::vector<Eigen::Index> pivots(static_cast<std::size_t>(n));
+  for (Eigen::Index k = 0; k < n; ++k) {
+    Eigen::Index p = k;
+    for (Eigen::Index i = k + 1; i < n; ++i) {
+      if (std::abs(a(i, k)) > std::abs(a(p, k))) p = i;
+    }
+    pivots[static_cast<std::size_t>(k)] = p;
+    REQUIRE(a(p, k) != 0.0);
+    a.row(k).swap(a.row(p));
+    for (Eigen::Index i = k + 1; i < n; ++i) a(i, k) /= a(k, k);
+    for (Eigen::Index j = k + 1; j < n; ++j) {
+      if (a(k, j) == 0.0) continue;
+      for (Eigen::Index i = k + 1; i < n; ++i) a(i, j) -= a(i, k) * a(k, j);
+    }
+  }
+  for (Eigen::Index k = 0; k < n; ++k) std::swap(r[k], r[pivots[static_cast<std::size_t>(k)]]);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    for (Eigen::Index i = k + 1; i < n; ++i) r[i] -= a(i, k) * r[k];
+  }
+  for (Eigen::Index k = n - 1; k >= 0; --k) {
+    r[k] /= a(k, k);
+    for (Eigen::Index i = 0; i < k; ++i) r[i] -= a(i, k) * r[k];
+  }
+  return r;
+}
+
+TEST_CASE("one dense block of any size solves bit for bit as the plain column-by-column LU") {
+  // Sizes 1 to 9 and two larger ones, odd and even (the solve takes two
+  // columns a pass: the last column of an odd or even count alone or paired).
+  for (int n : {1, 2, 3, 4, 5, 6, 7, 8, 9, 20, 35}) {
+    CAPTURE(n);
+    Fixture f(n);
+    REQUIRE(f.solver != nullptr);
+    std::mt19937_64 rng(static_cast<std::uint64_t>(100 + n));  // any seed
+    Eigen::MatrixXd a(n, n);
+    for (int j = 0; j < n; ++j) a.col(j) = random_vector(n, rng);
+    const Eigen::VectorXd b = random_vector(n, rng);
+    REQUIRE(nonzeros(a) == n * n);
+    REQUIRE(f.setup(a) == SUNLS_SUCCESS);
+    CHECK(f.stats().blocks == 1);
+    check_same_bits(f.solve(b), textbook_lu_solve(a, b));
+  }
 }
 
 // ---- 5. Aliasing -------------------------------------------------------------------------
@@ -577,7 +735,7 @@ struct DrivenRun {
   std::vector<Eigen::VectorXd> outputs;  ///< at t = 0.5, 1, ..., 5
   long steps = 0;
   long linear_setups = 0;
-  BlockTriangularStats stats{0, 0, 0, 0};
+  BlockTriangularStats stats{0, 0, 0, 0, 0};
 };
 
 constexpr double kRtol = 1e-8, kAtol = 1e-12;  // the other CVODE tests' tolerances
