@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <exception>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -16,6 +15,8 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+
+#include "solvers/direct_linear_solver.h"
 
 namespace rlvsim {
 namespace {
@@ -601,13 +602,6 @@ bool factor_blocks(Content& c) {
 
 // ---- SUNLinearSolver operations ---------------------------------------------
 
-SUNLinearSolver_Type get_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
-SUNLinearSolver_ID get_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
-int initialize(SUNLinearSolver s) {
-  content_of(s)->last_flag = SUNLS_SUCCESS;
-  return SUNLS_SUCCESS;
-}
-
 int setup(SUNLinearSolver s, SUNMatrix a) {
   Content* c = content_of(s);
   c->factored = false;
@@ -682,7 +676,6 @@ int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
   return SUNLS_SUCCESS;
 }
 
-sunindextype last_flag(SUNLinearSolver s) { return content_of(s)->last_flag; }
 
 /// The words of every buffer, as allocated (an Index is one integer word).
 int space(SUNLinearSolver s, long* real_words, long* integer_words) {
@@ -702,36 +695,13 @@ int space(SUNLinearSolver s, long* real_words, long* integer_words) {
   return SUNLS_SUCCESS;
 }
 
-int free_solver(SUNLinearSolver s) {
-  if (s == nullptr) return SUNLS_SUCCESS;
-  delete content_of(s);
-  s->content = nullptr;
-  SUNLinSolFreeEmpty(s);
-  return SUNLS_SUCCESS;
-}
-
 }  // namespace
 
 SUNLinearSolver make_block_triangular_linear_solver(sunindextype n, SUNContext context) {
   // n^2 entries must be countable (the pattern and the LU workspace hold n^2).
   if (n <= 0 || n > std::numeric_limits<Index>::max() / n) return nullptr;
-  SUNLinearSolver s = SUNLinSolNewEmpty(context);
-  if (s == nullptr) return nullptr;
-  try {
-    s->content = new Content(n);
-  } catch (const std::exception&) {  // std::bad_alloc, std::length_error: too large
-    SUNLinSolFreeEmpty(s);
-    return nullptr;
-  }
-  s->ops->gettype = get_type;
-  s->ops->getid = get_id;
-  s->ops->initialize = initialize;
-  s->ops->setup = setup;
-  s->ops->solve = solve;
-  s->ops->lastflag = last_flag;
-  s->ops->space = space;
-  s->ops->free = free_solver;
-  return s;
+  // std::bad_alloc or std::length_error for a size too large: nullptr.
+  return direct_linear_solver::make<Content>(context, setup, solve, space, n);
 }
 
 BlockTriangularStats block_triangular_stats(SUNLinearSolver s) {

@@ -460,22 +460,17 @@ class CvodeRun {
         y_event.assign(y_root.begin(), y_root.end());
         const std::vector<double> y_root_copy = y_event;
         const EventAction action = dispatch_events(system_, sink_, fired, t, y_event);
-        if (action == EventAction::kFail) {
-          std::copy(y_root_copy.begin(), y_root_copy.end(), y_.begin());
+        if (action == EventAction::kFail || action == EventAction::kStop) {
+          // kStop: the handled state, success; kFail: the state before the handlers, failure.
+          const bool failed = action == EventAction::kFail;
+          const std::vector<double>& y_end = failed ? y_root_copy : y_event;
+          std::copy(y_end.begin(), y_end.end(), y_.begin());
           grid_->emit_final(t, [&](double t_end) { emit_row(t_end, y_); });
           add_counters();
-          result_.success = false;
+          result_.success = !failed;
+          result_.stopped_by_event = !failed;
           result_.t_end = t;
-          result_.message = event_failure_message(system_, fired, t, y_root_copy);
-          return std::move(result_);
-        }
-        if (action == EventAction::kStop) {
-          std::copy(y_event.begin(), y_event.end(), y_.begin());
-          grid_->emit_final(t, [&](double t_end) { emit_row(t_end, y_); });
-          add_counters();
-          result_.success = true;
-          result_.stopped_by_event = true;
-          result_.t_end = t;
+          if (failed) result_.message = event_failure_message(system_, fired, t, y_root_copy);
           return std::move(result_);
         }
         std::vector<std::size_t> enabled = enabled_events(system_);

@@ -1,11 +1,12 @@
 #include "solvers/eigen_dense_linear_solver.h"
 
-#include <new>
 
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <nvector/nvector_serial.h>
 #include <sunmatrix/sunmatrix_dense.h>
+
+#include "solvers/direct_linear_solver.h"
 
 namespace rlvsim {
 namespace {
@@ -18,13 +19,6 @@ struct Content {
 };
 
 Content* content_of(SUNLinearSolver s) { return static_cast<Content*>(s->content); }
-
-SUNLinearSolver_Type get_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
-SUNLinearSolver_ID get_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
-int initialize(SUNLinearSolver s) {
-  content_of(s)->last_flag = SUNLS_SUCCESS;
-  return SUNLS_SUCCESS;
-}
 
 int setup(SUNLinearSolver s, SUNMatrix a) {
   Content* c = content_of(s);
@@ -56,8 +50,6 @@ int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
   return SUNLS_SUCCESS;
 }
 
-sunindextype last_flag(SUNLinearSolver s) { return content_of(s)->last_flag; }
-
 int space(SUNLinearSolver s, long* real_words, long* integer_words) {
   const long n = static_cast<long>(content_of(s)->lu.rows());
   *real_words = n * n + n;
@@ -65,34 +57,11 @@ int space(SUNLinearSolver s, long* real_words, long* integer_words) {
   return SUNLS_SUCCESS;
 }
 
-int free_solver(SUNLinearSolver s) {
-  if (s == nullptr) return SUNLS_SUCCESS;
-  delete content_of(s);
-  s->content = nullptr;
-  SUNLinSolFreeEmpty(s);
-  return SUNLS_SUCCESS;
-}
-
 }  // namespace
 
 SUNLinearSolver make_eigen_dense_linear_solver(sunindextype n, SUNContext context) {
   if (n <= 0) return nullptr;
-  SUNLinearSolver s = SUNLinSolNewEmpty(context);
-  if (s == nullptr) return nullptr;
-  s->content = new (std::nothrow) Content(n);
-  if (s->content == nullptr) {
-    SUNLinSolFreeEmpty(s);
-    return nullptr;
-  }
-  s->ops->gettype = get_type;
-  s->ops->getid = get_id;
-  s->ops->initialize = initialize;
-  s->ops->setup = setup;
-  s->ops->solve = solve;
-  s->ops->lastflag = last_flag;
-  s->ops->space = space;
-  s->ops->free = free_solver;
-  return s;
+  return direct_linear_solver::make<Content>(context, setup, solve, space, n);
 }
 
 }  // namespace rlvsim
