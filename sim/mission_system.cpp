@@ -1,6 +1,7 @@
 #include "sim/mission_system.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -21,11 +22,17 @@ namespace {
 constexpr double kStandardGravity = 9.80665;  // [m/s^2] g0 (3rd CGPM), for load factors
 
 
-/// Distance to the edge of the tables' attitude range [rad]: positive inside
-/// (at most pi, so that tables without an alpha or beta axis give a finite g).
+/// Distances to the edges of the tables' attitude range [rad], positive
+/// inside: alpha above its minimum, alpha below its maximum, |beta| below its maximum.
+std::array<double, 3> aero_envelope_margins(const WingedBodyAeroEnvelope& e, const AirData& air) {
+  return {air.alpha_rad - e.alpha_min_rad, e.alpha_max_rad - air.alpha_rad, e.beta_max_rad - std::abs(air.beta_rad)};
+}
+
+/// g of kAeroEnvelopeExit: the smallest margin (at most pi, so that tables
+/// without an alpha or beta axis give a finite g).
 double aero_envelope_margin(const WingedBodyAeroEnvelope& e, const AirData& air) {
-  return std::min({air.alpha_rad - e.alpha_min_rad, e.alpha_max_rad - air.alpha_rad,
-                   e.beta_max_rad - std::abs(air.beta_rad), std::numbers::pi});
+  const std::array<double, 3> m = aero_envelope_margins(e, air);
+  return std::min({m[0], m[1], m[2], std::numbers::pi});
 }
 
 std::vector<EventSpec> make_event_specs(const ActuatorBank& bank) {
@@ -438,12 +445,13 @@ std::string MissionSystem::event_failure(std::size_t i, double t, std::span<cons
   const AirData& air = s.flight.air;
   const WingedBodyAeroEnvelope& e = winged_body_aero_.envelope();
   constexpr double kDeg = 180.0 / std::numbers::pi;
+  const std::array<double, 3> m = aero_envelope_margins(e, air);
+  const auto edge = std::min_element(m.begin(), m.end()) - m.begin();  // the first on a tie, as before
   std::string which;
-  if (air.alpha_rad - e.alpha_min_rad <= e.alpha_max_rad - air.alpha_rad &&
-      air.alpha_rad - e.alpha_min_rad <= e.beta_max_rad - std::abs(air.beta_rad)) {
+  if (edge == 0) {
     which = fmt::format("alpha = {:.3f} deg fell below the tables' {:.3f} deg", air.alpha_rad * kDeg,
                         e.alpha_min_rad * kDeg);
-  } else if (e.alpha_max_rad - air.alpha_rad <= e.beta_max_rad - std::abs(air.beta_rad)) {
+  } else if (edge == 1) {
     which = fmt::format("alpha = {:.3f} deg rose above the tables' {:.3f} deg", air.alpha_rad * kDeg,
                         e.alpha_max_rad * kDeg);
   } else {

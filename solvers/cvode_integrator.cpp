@@ -458,19 +458,17 @@ class CvodeRun {
         }
         const std::span<const double> y_root = as_span(y_vec_.get());
         y_event.assign(y_root.begin(), y_root.end());
-        const std::vector<double> y_root_copy = y_event;
         const EventAction action = dispatch_events(system_, sink_, fired, t, y_event);
         if (action == EventAction::kFail || action == EventAction::kStop) {
           // kStop: the handled state, success; kFail: the state before the handlers, failure.
           const bool failed = action == EventAction::kFail;
-          const std::vector<double>& y_end = failed ? y_root_copy : y_event;
-          std::copy(y_end.begin(), y_end.end(), y_.begin());
+          std::copy(y_event.begin(), y_event.end(), y_.begin());
           grid_->emit_final(t, [&](double t_end) { emit_row(t_end, y_); });
           add_counters();
           result_.success = !failed;
           result_.stopped_by_event = !failed;
           result_.t_end = t;
-          if (failed) result_.message = event_failure_message(system_, fired, t, y_root_copy);
+          if (failed) result_.message = event_failure_message(system_, fired, t, y_event);
           return std::move(result_);
         }
         std::vector<std::size_t> enabled = enabled_events(system_);

@@ -321,22 +321,16 @@ class FixedStepRun {
       for (std::size_t i : enabled_) {
         if (crosses(g_a_[i], g_tmp_[i], specs[i].direction)) fired.push_back(i);
       }
-      const std::vector<double> y_root = y_event;
       const EventAction action = dispatch_events(system_, sink_, fired, t_r, y_event);
-      if (action == EventAction::kFail) {
-        y_ = y_root;
-        grid_->emit_final(t_r, [&](double t_end) { emit_row(t_end, y_); });
-        result_.success = false;
-        result_.t_end = t_r;
-        result_.message = event_failure_message(system_, fired, t_r, y_root);
-        return std::move(result_);
-      }
-      if (action == EventAction::kStop) {
+      if (action == EventAction::kFail || action == EventAction::kStop) {
+        // kStop: the handled state, success; kFail: the state before the handlers, failure.
+        const bool failed = action == EventAction::kFail;
         y_ = y_event;
         grid_->emit_final(t_r, [&](double t_end) { emit_row(t_end, y_); });
-        result_.success = true;
-        result_.stopped_by_event = true;
+        result_.success = !failed;
+        result_.stopped_by_event = !failed;
         result_.t_end = t_r;
+        if (failed) result_.message = event_failure_message(system_, fired, t_r, y_event);
         return std::move(result_);
       }
       std::vector<std::size_t> enabled = enabled_events(system_);

@@ -146,6 +146,10 @@ EventAction dispatch_events(OdeSystem& system, OutputSink& sink,
   const std::vector<double> y_before = y;
   EventAction action = EventAction::kContinue;
   for (std::size_t i : fired) action = most_severe(action, system.handle_event(i, t, y));
+  if (action == EventAction::kFail) {
+    y = y_before;  // the run ends in the state where the system left its domain
+    return action;
+  }
   // Bitwise, so that an unchanged NaN does not count as a change.
   const bool changed = std::memcmp(y.data(), y_before.data(), y.size() * sizeof(double)) != 0;
   if (action == EventAction::kContinue && changed) {

@@ -171,8 +171,9 @@ std::vector<std::size_t> enabled_events(const OdeSystem& system);
 /// The event protocol at a root t (see Integrator): sink.on_event for every
 /// event in `fired` (ascending indices) with the state y before any handler,
 /// then every handler in that order on y, which holds the handled state on
-/// return. Returns the most severe action; throws std::runtime_error if y was
-/// changed but every handler returned kContinue.
+/// return (for kFail the state before the handlers). Returns the most severe
+/// action; throws std::runtime_error if y was changed but every handler
+/// returned kContinue.
 EventAction dispatch_events(OdeSystem& system, OutputSink& sink,
                             const std::vector<std::size_t>& fired, double t,
                             std::vector<double>& y);
