@@ -1,7 +1,8 @@
 // rlvsim command-line program. Thin: parses arguments and calls sim/ and io/.
 //
 //   rlvsim run [CONFIG] [-o OUT.h5] [--integrator bdf|adams|rk4|euler] [--rtol X]
-//              [--step S] [--output-rate HZ] [--dynamics six_dof|point_mass] [--steering FILE]
+//              [--step S] [--output-rate HZ] [--output-signals all|kinematic|NAME,...]
+//              [--dynamics six_dof|point_mass] [--steering FILE]
 //   rlvsim check CONFIG
 //   rlvsim export RUN.h5 --csv FILE
 //   rlvsim report RUN.h5 [--markdown FILE] [--json FILE]
@@ -150,6 +151,10 @@ int main(int argc, char** argv) {
   run->add_option("--rtol", rtol, "override /solver/rtol (CVODE relative tolerance)");
   run->add_option("--step", step, "override /solver/fixed_step_s (RK4, Euler) [s]");
   run->add_option("--output-rate", rate, "override the output rate [Hz] (/output/interval_s = 1/rate)");
+  std::string output_signals;
+  run->add_option("--output-signals", output_signals,
+                  "override /output/signals: all, kinematic (state, air data, deflections: cheap at high rates) "
+                  "or comma-separated signal names");
   std::string dynamics, steering;
   run->add_option("--dynamics", dynamics, "override /dynamics: six_dof or point_mass (3-DOF, trimmed)")
       ->check(CLI::IsMember({"six_dof", "point_mass"}));
@@ -213,6 +218,7 @@ int main(int argc, char** argv) {
     options.overrides.rtol = rtol;
     options.overrides.fixed_step_s = step;
     options.overrides.output_rate_hz = rate;
+    if (!output_signals.empty()) options.overrides.output_signals = output_signals;
     options.show_progress = isatty(STDOUT_FILENO) != 0;
     options.interrupt_signal = &g_interrupt_signal;
     install_interrupt_handlers();

@@ -41,11 +41,28 @@ class CampaignExtremaSink : public OutputSink {
                       const std::atomic<int>* interrupt_signal)
       : system_(system), interrupt_signal_(interrupt_signal), outputs_(kOutputCount + 2 * surfaces.size(), kNaN) {
     std::size_t offset = 0;
-    for (const SignalSpec& s : system.signal_specs()) {
-      if (s.columns == 1) columns_.emplace_back(s.name, offset);
-      offset += s.columns;
+    const std::vector<SignalSpec> specs = system.signal_specs();
+    const std::vector<bool> kinematic = system.kinematic_signals();
+    std::vector<bool> column_kinematic;
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      if (specs[i].columns == 1) {
+        columns_.emplace_back(specs[i].name, offset);
+        column_kinematic.push_back(kinematic[i]);
+      }
+      offset += specs[i].columns;
     }
     row_.resize(offset);
+    // Every signal read here is kinematic in the mission (altitude, ranges,
+    // q, q-alpha, heat flux, deflections, saturation flags, booster): then
+    // the rows need no evaluation of the loads or the control laws
+    // (RecordableSystem::kinematic_signal_row(), same numbers).
+    const auto kinematic_column = [&](const std::optional<std::size_t>& c) {
+      if (!c) return true;
+      for (std::size_t k = 0; k < columns_.size(); ++k) {
+        if (columns_[k].second == *c) return static_cast<bool>(column_kinematic[k]);
+      }
+      return false;
+    };
     altitude_ = column("altitude");
     latitude_ = column("latitude");
     longitude_ = column("longitude");
@@ -62,15 +79,22 @@ class CampaignExtremaSink : public OutputSink {
       deflection_.push_back(column(s.deflection_signal));
       saturation_.push_back(s.saturation_signal.empty() ? std::nullopt : column(s.saturation_signal));
     }
+    kinematic_rows_ = true;
+    for (const auto& c : {altitude_, latitude_, longitude_, downrange_, crossrange_, qbar_, q_alpha_, heat_flux_,
+                          booster_latitude_, booster_longitude_, booster_downrange_}) {
+      kinematic_rows_ = kinematic_rows_ && kinematic_column(c);
+    }
+    for (const auto& c : deflection_) kinematic_rows_ = kinematic_rows_ && kinematic_column(c);
+    for (const auto& c : saturation_) kinematic_rows_ = kinematic_rows_ && kinematic_column(c);
   }
 
   void on_output(double t, std::span<const double> y) override {
-    system_.signal_row(t, y, row_);
+    evaluate_row(t, y);
     update_maxima(t);
   }
 
   void on_event(const std::string& name, double t, std::span<const double> y) override {
-    system_.signal_row(t, y, row_);
+    evaluate_row(t, y);
     update_maxima(t);
     if (name == "apogee" && !after_apogee_) {
       after_apogee_ = true;
@@ -112,6 +136,13 @@ class CampaignExtremaSink : public OutputSink {
     return std::nullopt;
   }
   double value(const std::optional<std::size_t>& c) const { return c ? row_[*c] : kNaN; }
+  void evaluate_row(double t, std::span<const double> y) {
+    if (kinematic_rows_) {
+      system_.kinematic_signal_row(t, y, row_);
+    } else {
+      system_.signal_row(t, y, row_);
+    }
+  }
   static void keep_max(double& m, double v) {
     if (std::isnan(m) || v > m) m = v;
   }
@@ -150,6 +181,7 @@ class CampaignExtremaSink : public OutputSink {
       booster_latitude_, booster_longitude_, booster_downrange_;
   std::vector<std::optional<std::size_t>> deflection_, saturation_;
   std::vector<bool> was_saturated_;
+  bool kinematic_rows_ = false;  ///< every column read is kinematic: kinematic_signal_row()
   double previous_t_ = kNaN;
   bool after_apogee_ = false;
   double highest_ = -std::numeric_limits<double>::infinity();

@@ -19,11 +19,24 @@
 namespace rlvsim {
 
 /// One output signal: its spec and how to read it from a signals struct S.
+/// kinematic: the signal depends on the state, the discrete mode and the
+/// environment (frames, geodetic position, atmosphere, wind, air data) alone,
+/// not on a load, guidance or control law, so a system can evaluate it
+/// without its force models (RecordableSystem::kinematic_signal_row()).
 template <typename S>
 struct SignalDef {
   SignalSpec spec;
   std::function<void(const S&, double*)> read;
+  bool kinematic = false;
 };
+
+/// Which of defs are kinematic, in row order.
+template <typename S>
+std::vector<bool> kinematic_flags(const std::vector<SignalDef<S>>& defs) {
+  std::vector<bool> flags;
+  for (const auto& d : defs) flags.push_back(d.kinematic);
+  return flags;
+}
 
 /// The core signals, in row order.
 const std::vector<SignalDef<FlightSignals>>& core_signal_defs();

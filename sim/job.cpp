@@ -1,5 +1,7 @@
 #include "sim/job.h"
 
+#include "sim/signal_selection.h"
+
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -18,6 +20,7 @@
 #include "sim/mission_config.h"
 #include "sim/mission_system.h"
 #include "sim/point_mass_mission.h"
+#include "sim/signal_selection.h"
 #include "sim/six_dof_system.h"
 #include "sim/trajectory_recorder.h"
 
@@ -151,6 +154,23 @@ nlohmann::json apply_overrides(nlohmann::json j, const JobOverrides& o) {
     if (!output.is_object()) output = nlohmann::json::object();
     output["interval_s"] = 1.0 / *o.output_rate_hz;
   }
+  if (o.output_signals) {
+    auto& output = j["output"];
+    if (!output.is_object()) output = nlohmann::json::object();
+    const std::string& v = *o.output_signals;
+    if (v == "all" || v == "kinematic") {
+      output["signals"] = v;
+    } else {
+      nlohmann::json names = nlohmann::json::array();
+      std::size_t start = 0;
+      while (start <= v.size()) {
+        const std::size_t comma = std::min(v.find(',', start), v.size());
+        names.push_back(v.substr(start, comma - start));
+        start = comma + 1;
+      }
+      output["signals"] = names;
+    }
+  }
   return j;
 }
 
@@ -160,11 +180,13 @@ JobResult run_job(const nlohmann::json& config_in, const std::string& base_direc
   const auto wall_start = std::chrono::steady_clock::now();
   SimConfig config;
   std::unique_ptr<RecordableSystem> system;
+  SignalSelection selection;
   try {
     const nlohmann::json as_run = apply_overrides(config_in, options.overrides);
     config = parse_config(as_run, base_directory);
     if (options.overrides.ascent_steering_file) override_ascent_steering(config, *options.overrides.ascent_steering_file);
     system = make_system(config);  // reads data files
+    selection = select_signals(*system, config.output_signals);
   } catch (const ConfigError& e) {
     log << e.what() << '\n';
     result.exit_code = 2;
@@ -180,8 +202,8 @@ JobResult run_job(const nlohmann::json& config_in, const std::string& base_direc
 
   std::unique_ptr<TrajectoryWriter> writer;
   try {
-    check_free_space(options.output_path, config, system->signal_specs());
-    writer = std::make_unique<TrajectoryWriter>(options.output_path, system->signal_specs());
+    check_free_space(options.output_path, config, selection.specs);
+    writer = std::make_unique<TrajectoryWriter>(options.output_path, selection.specs);
     writer->set_root_attribute("config", config.source.dump(2));
     writer->set_root_attribute("rlvsim_version", std::string(kGitDescribe));
     writer->set_root_attribute("integrator", to_string(config.solver.kind));
@@ -211,7 +233,7 @@ JobResult run_job(const nlohmann::json& config_in, const std::string& base_direc
 
   std::unique_ptr<TrajectoryRecorder> recorder;
   try {
-    recorder = std::make_unique<TrajectoryRecorder>(*system, *writer, 1.0, options.output_thread);
+    recorder = std::make_unique<TrajectoryRecorder>(*system, *writer, selection, 1.0, options.output_thread);
   } catch (const std::exception& e) {
     log << "output error: " << e.what() << '\n';
     result.exit_code = 1;

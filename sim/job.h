@@ -45,6 +45,8 @@ struct JobOverrides {
   std::optional<double> rtol;
   std::optional<double> fixed_step_s;
   std::optional<double> output_rate_hz;
+  /// /output/signals: "all", "kinematic" or comma-separated signal names.
+  std::optional<std::string> output_signals;
 };
 
 struct JobOptions {

@@ -60,24 +60,28 @@ std::vector<SignalDef<MissionSignals>> mission_signal_defs(const std::vector<std
     std::vector<SignalDef<MissionSignals>> d;
     for (const auto& c : core_signal_defs()) {
       if (!rotational && (c.spec.name == "omega_body" || c.spec.name == "aero_moment_body")) continue;
-      d.push_back({c.spec, [read = c.read](const MissionSignals& s, double* o) { read(s.flight, o); }});
+      d.push_back({c.spec, [read = c.read](const MissionSignals& s, double* o) { read(s.flight, o); }, c.kinematic});
     }
     using S = MissionSignals;
-    const auto add = [&](SignalSpec spec, std::function<void(const S&, double*)> f) { d.push_back({spec, f}); };
+    // kinematic (core_signals.h SignalDef): MissionSystem::Evaluation::kKinematics fills it.
+    constexpr bool kKinematic = true;
+    const auto add = [&](SignalSpec spec, std::function<void(const S&, double*)> f, bool kinematic = false) {
+      d.push_back({spec, f, kinematic});
+    };
     add({"phase", "1", 1, "mission phase index (sim/mission_phases.h MissionPhase)"},
-        [](const S& s, double* o) { o[0] = static_cast<double>(s.phase); });
+        [](const S& s, double* o) { o[0] = static_cast<double>(s.phase); }, kKinematic);
     add({"downrange", "m", 1, "range from the launch point along the launch azimuth"},
-        [](const S& s, double* o) { o[0] = s.downrange_m; });
+        [](const S& s, double* o) { o[0] = s.downrange_m; }, kKinematic);
     add({"crossrange", "m", 1, "range right of the launch azimuth's great circle"},
-        [](const S& s, double* o) { o[0] = s.crossrange_m; });
+        [](const S& s, double* o) { o[0] = s.crossrange_m; }, kKinematic);
     add({"flight_path_angle", "rad", 1, "of the Earth-relative velocity"},
-        [](const S& s, double* o) { o[0] = s.flight_path_angle_rad; });
+        [](const S& s, double* o) { o[0] = s.flight_path_angle_rad; }, kKinematic);
     add({"bank_angle", "rad", 1, "roll of the wind axes about the air-relative velocity"},
-        [](const S& s, double* o) { o[0] = s.bank_angle_rad; });
+        [](const S& s, double* o) { o[0] = s.bank_angle_rad; }, kKinematic);
     add({"q_alpha", "Pa rad", 1, "dynamic pressure times total angle of attack"},
-        [](const S& s, double* o) { o[0] = s.q_alpha_Pa_rad; });
+        [](const S& s, double* o) { o[0] = s.q_alpha_Pa_rad; }, kKinematic);
     add({"heat_flux", "W/m^2", 1, "stagnation-point heat flux at the nose cap"},
-        [](const S& s, double* o) { o[0] = s.heat_flux_W_m2; });
+        [](const S& s, double* o) { o[0] = s.heat_flux_W_m2; }, kKinematic);
     add({"g_load_axial", "1", 1, "specific force along body x / g0"},
         [](const S& s, double* o) { o[0] = s.flight.specific_force_body.x() / kStandardGravity; });
     add({"g_load_normal", "1", 1, "specific force along -body z / g0"},
@@ -98,27 +102,27 @@ std::vector<SignalDef<MissionSignals>> mission_signal_defs(const std::vector<std
         [](const S& s, double* o) { put(s.trim_moment_body_N_m, o); });
     }
     add({"booster_position_eci", "m", 3, "spent booster (3-DOF after separation)"},
-        [](const S& s, double* o) { put(s.booster_r_eci, o); });
+        [](const S& s, double* o) { put(s.booster_r_eci, o); }, kKinematic);
     add({"booster_altitude", "m", 1, "geodetic altitude of the booster"},
-        [](const S& s, double* o) { o[0] = s.booster_altitude_m; });
+        [](const S& s, double* o) { o[0] = s.booster_altitude_m; }, kKinematic);
     add({"booster_latitude", "rad", 1, "geodetic latitude of the booster"},
-        [](const S& s, double* o) { o[0] = s.booster_geodetic.latitude_rad; });
+        [](const S& s, double* o) { o[0] = s.booster_geodetic.latitude_rad; }, kKinematic);
     add({"booster_longitude", "rad", 1, "longitude of the booster"},
-        [](const S& s, double* o) { o[0] = s.booster_geodetic.longitude_rad; });
+        [](const S& s, double* o) { o[0] = s.booster_geodetic.longitude_rad; }, kKinematic);
     add({"booster_downrange", "m", 1, "booster range from the launch point along the launch azimuth"},
-        [](const S& s, double* o) { o[0] = s.booster_downrange_m; });
+        [](const S& s, double* o) { o[0] = s.booster_downrange_m; }, kKinematic);
     add({"heat_load", "J/m^2", 1, "integrated stagnation-point heat load"},
-        [](const S& s, double* o) { o[0] = s.heat_load_J_m2; });
+        [](const S& s, double* o) { o[0] = s.heat_load_J_m2; }, kKinematic);
     for (std::size_t k = 0; k < actuator_names.size(); ++k) {
       const std::string& name = actuator_names[k];
       add({"deflection_" + name, "rad", 1, "achieved deflection"},
-          [k](const S& s, double* o) { o[0] = s.actuator_position_rad[k]; });
+          [k](const S& s, double* o) { o[0] = s.actuator_position_rad[k]; }, kKinematic);
       add({"command_" + name, "rad", 1, "commanded deflection"},
           [k](const S& s, double* o) { o[0] = s.actuator_command_rad[k]; });
     }
     add({rotational ? "deflection_speed_brake" : "trim_speed_brake", "rad", 1,
          rotational ? "rudder flare as speed brake, (right - left) / 2" : "trim rudder flare as speed brake"},
-        [](const S& s, double* o) { o[0] = s.speed_brake_flare_rad; });
+        [](const S& s, double* o) { o[0] = s.speed_brake_flare_rad; }, kKinematic);
     return d;
   }
 }

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -150,13 +151,19 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
   const bool on_pad = mode_.phase == MissionPhase::kOnPad;
   const bool landed = mode_.phase == MissionPhase::kLanded;
   s.time_since_liftoff_s = on_pad ? 0.0 : t - mode_.t_liftoff_s;
-  const EulerAngles angles = what == Evaluation::kOutput ? EulerAngles::kCompute : EulerAngles::kSkip;
+  const EulerAngles angles =
+      what == Evaluation::kOutput || what == Evaluation::kKinematics ? EulerAngles::kCompute : EulerAngles::kSkip;
 
   // 1. Rigid-body state and environment.
   const Quaternion q_raw = read_rigid_body_state(rigid_, t, y, f);
   if (!environment_.evaluate(f, angles)) return RhsStatus::kFatal;
   const Eigen::Matrix3d C_ned_from_eci = f.C_ned_from_ecef * f.C_ecef_from_eci;
   const double qbar = f.air.dynamic_pressure_Pa;
+  if (what == Evaluation::kKinematics) {
+    if (!ydot.empty()) throw std::logic_error("MissionSystem::evaluate: kKinematics gives no derivatives");
+    evaluate_kinematics(y, s);
+    return RhsStatus::kOk;
+  }
 
   // 2. Mass properties.
   s.mass_properties = stacked ? stack_mass_.evaluate(t, f.mass_kg) : winged_body_mass_.evaluate(t, f.mass_kg);
@@ -524,10 +531,59 @@ std::vector<SignalSpec> MissionSystem::signal_specs() const {
   return specs;
 }
 
+void MissionSystem::evaluate_kinematics(std::span<const double> y, MissionSignals& s) const {
+  // What evaluate() computes of the kinematic signals after step 1, the same
+  // expressions; the rest of MissionSignals is NaN, so that a signal wrongly
+  // marked kinematic shows at once (tests/sim/mission_kinematic_signals_test.cpp).
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  FlightSignals& f = s.flight;
+  f.F_aero_body.setConstant(kNaN);
+  f.M_aero_cm_body.setConstant(kNaN);
+  f.F_total_body.setConstant(kNaN);
+  f.M_total_cm_body.setConstant(kNaN);
+  f.specific_force_body.setConstant(kNaN);
+  s.motor.thrust_N = kNaN;
+  s.load_factor = kNaN;
+  s.alpha_cmd_rad = s.bank_cmd_rad = kNaN;
+  s.ins.omega_body.setConstant(kNaN);
+  s.ins.euler_ned.setConstant(kNaN);
+  s.autopilot.moment_demand_body_N_m.setConstant(kNaN);
+  s.M_rcs_body.setConstant(kNaN);
+  s.trim_moment_body_N_m.setConstant(kNaN);
+  s.actuator_command_rad.assign(actuators_.size(), kNaN);
+  s.heat_flux_W_m2 = heating_.heat_flux_W_m2(f.atmosphere.density_kg_m3, f.air.airspeed_m_s);
+  s.actuator_position_rad.assign(actuators_.size(), 0.0);
+  for (std::size_t k = 0; k < actuators_.size(); ++k) s.actuator_position_rad[k] = actuators_.position(k, y);
+  SurfaceCommands achieved;
+  achieved.rudder_left_rad = s.actuator_position_rad[rudder_left_];
+  achieved.rudder_right_rad = s.actuator_position_rad[rudder_right_];
+  s.speed_brake_flare_rad = MissionLoads::speed_brake_flare_rad(achieved);
+  s.booster_r_eci = booster_position_eci_.vec<3>(y);
+  s.booster_v_eci = booster_velocity_eci_.vec<3>(y);
+  if (!stack_attached(mode_.phase)) output_signals_.locate_booster(s);
+}
+
+std::vector<bool> MissionSystem::kinematic_signals() const {
+  std::vector<bool> flags = kinematic_flags(signal_defs_);
+  flags.insert(flags.end(), actuators_.size(), true);  // saturated_<name>: the mode
+  return flags;
+}
+
+void MissionSystem::kinematic_signal_row(double t, std::span<const double> y, std::span<double> row) const {
+  MissionSignals s;
+  evaluate(t, y, s, {}, Evaluation::kKinematics);
+  output_signals_.derive(y, s);
+  fill_row_from(s, row);
+}
+
 void MissionSystem::signal_row(double t, std::span<const double> y, std::span<double> row) const {
   MissionSignals s;
   evaluate(t, y, s, {});
   output_signals_.derive(y, s);
+  fill_row_from(s, row);
+}
+
+void MissionSystem::fill_row_from(const MissionSignals& s, std::span<double> row) const {
   const auto& defs = signal_defs_;
   fill_row(defs, s, row.data());
   std::size_t offset = 0;

@@ -90,6 +90,8 @@ class MissionSystem : public RecordableSystem {
   const StateLayout& layout() const override { return layout_; }
   std::vector<SignalSpec> signal_specs() const override;
   void signal_row(double t, std::span<const double> y, std::span<double> row) const override;
+  std::vector<bool> kinematic_signals() const override;
+  void kinematic_signal_row(double t, std::span<const double> y, std::span<double> row) const override;
   std::vector<double> initial_state() const override;
   /// A copy (mode included) that shares nothing mutable with this one; its
   /// loads and output models refer to this system's, which never change.
@@ -107,6 +109,14 @@ class MissionSystem : public RecordableSystem {
     /// M_fins_body and what is summed from them are then NaN. The winged
     /// body's loads are evaluated: its load factor feeds the descent guidance.
     kEvents,
+    /// The kinematic signals only (sim/core_signals.h SignalDef): step 1
+    /// (frames, geodetic position, atmosphere, wind, air data, gravity, Euler
+    /// angles), the heat flux, the actuator positions and the booster's
+    /// position. Mass properties, propulsion, loads, sensors, guidance,
+    /// autopilot and allocation are not evaluated: what they fill in is NaN.
+    /// No derivatives (ydot must be empty). About a tenth of a kOutput
+    /// evaluation of the winged body (callgrind, README Performance).
+    kKinematics,
   };
 
   /// Evaluates the signals `what` asks for, and the derivatives if ydot is not
@@ -131,6 +141,10 @@ class MissionSystem : public RecordableSystem {
 
  private:
   void set_control_flags_from(const MissionSignals& s);
+  /// Evaluation::kKinematics after step 1 (evaluate()).
+  void evaluate_kinematics(std::span<const double> y, MissionSignals& s) const;
+  /// The output row of the signals in s (signal_row(), kinematic_signal_row()).
+  void fill_row_from(const MissionSignals& s, std::span<double> row) const;
   DescentGuidanceInputs descent_inputs(const MissionSignals& s) const;
 
   SimConfig config_;

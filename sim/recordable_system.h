@@ -22,6 +22,17 @@ class RecordableSystem : public OdeSystem {
   virtual std::vector<SignalSpec> signal_specs() const = 0;
   /// Evaluates the signals at (t, y) into row (size = sum of columns). Pure.
   virtual void signal_row(double t, std::span<const double> y, std::span<double> row) const = 0;
+  /// Which signals (one flag per signal_specs() entry) are kinematic: they
+  /// depend on the state, the discrete mode and the environment alone (no
+  /// load, guidance or control law; sim/core_signals.h SignalDef), so that
+  /// kinematic_signal_row() gives them without evaluating the force models.
+  /// Default: none.
+  virtual std::vector<bool> kinematic_signals() const { return std::vector<bool>(signal_specs().size(), false); }
+  /// signal_row() for the kinematic signals only: their columns bit for bit
+  /// those of signal_row(), every other column NaN. Pure. Default: signal_row().
+  virtual void kinematic_signal_row(double t, std::span<const double> y, std::span<double> row) const {
+    signal_row(t, y, row);
+  }
   /// Initial state of the run.
   virtual std::vector<double> initial_state() const = 0;
   /// A copy of this system in its present discrete mode, for evaluating

@@ -338,8 +338,19 @@ SimConfig parse_config(const nlohmann::json& j, const std::string& base_director
   }
   if (const auto s = root.optional_child("solver")) parse_solver(*s, c);
   if (const auto o = root.optional_child("output")) {
-    o->expect_only({"interval_s"});
+    o->expect_only({"interval_s", "signals"});
     c.solver.output_interval = o->in_range("interval_s", 1e-6, 1e6, c.solver.output_interval);
+    if (o->has("signals")) {
+      const nlohmann::json& v = o->json()["signals"];
+      if (v.is_string()) {
+        c.output_signals = {o->one_of("signals", {"all", "kinematic"})};
+      } else if (v.is_array()) {
+        c.output_signals = o->string_array("signals");
+        if (c.output_signals.empty()) throw ConfigError("/output/signals", "expected at least one signal name");
+      } else {
+        throw ConfigError("/output/signals", "expected \"all\", \"kinematic\" or an array of signal names");
+      }
+    }
   }
   const ConfigNode stop = root.object("stop");
   stop.expect_only({"time_s", "ground_altitude_m"});

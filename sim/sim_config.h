@@ -157,6 +157,9 @@ struct SimConfig {
   double quaternion_norm_gain_1_s = 1.0;  ///< [1/s] see model/rigid_body.h
   std::map<std::string, double> absolute_tolerance;  ///< per state block, overrides defaults
   StopConfig stop;
+  /// /output/signals: empty = every signal; {"kinematic"}; or signal names
+  /// (resolved against the system by sim/signal_selection.h).
+  std::vector<std::string> output_signals;
   std::optional<FaultConfig> fault;
   /// The WBRV mission (section "mission"); when present, "vehicle" is not used.
   std::shared_ptr<const MissionConfig> mission;

@@ -1,15 +1,23 @@
 #include "sim/trajectory_recorder.h"
 
 #include <iostream>
+#include <utility>
 
 namespace rlvsim {
 
 TrajectoryRecorder::TrajectoryRecorder(const RecordableSystem& system, TrajectoryWriter& writer,
                                        double flush_interval_s, bool threaded)
-    : system_(system), writer_(writer), flush_interval_s_(flush_interval_s), last_flush_(std::chrono::steady_clock::now()) {
-  std::size_t width = 0;
-  for (const auto& spec : system.signal_specs()) width += spec.columns;
-  row_.resize(width);
+    : TrajectoryRecorder(system, writer, select_signals(system, {}), flush_interval_s, threaded) {}
+
+TrajectoryRecorder::TrajectoryRecorder(const RecordableSystem& system, TrajectoryWriter& writer,
+                                       SignalSelection selection, double flush_interval_s, bool threaded)
+    : system_(system),
+      writer_(writer),
+      flush_interval_s_(flush_interval_s),
+      last_flush_(std::chrono::steady_clock::now()),
+      selection_(std::move(selection)) {
+  row_.resize(selection_.width());
+  full_row_.resize(selection_.full_width);
   std::vector<std::string> units;
   for (const auto& b : system.layout().blocks()) {
     for (std::size_t i = 0; i < b.size; ++i) units.push_back(b.units);
@@ -45,7 +53,7 @@ void TrajectoryRecorder::on_output(double t, std::span<const double> y) {
   rethrow_output_error();
   if (rows_ > 0 && !(t > last_t_)) return;  // the row at t is written (file comment)
   if (!threaded_) {
-    system_.signal_row(t, y, row_);
+    selection_.evaluate(system_, t, y, full_row_, row_);
     try {
       writer_.append_row(row_);
       last_t_ = t;
@@ -153,7 +161,7 @@ void TrajectoryRecorder::write(const Batch& batch) {
     const std::span<const double> y(batch.states.data() + item.offset, item.kind == ItemKind::kFlush ? 0 : n);
     switch (item.kind) {
       case ItemKind::kRow:
-        batch.system->signal_row(item.t, y, row_);
+        selection_.evaluate(*batch.system, item.t, y, full_row_, row_);
         writer_.append_row(row_);
         break;
       case ItemKind::kEvent:

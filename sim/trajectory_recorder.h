@@ -57,6 +57,7 @@
 
 #include "io/hdf5_writer.h"
 #include "sim/recordable_system.h"
+#include "sim/signal_selection.h"
 #include "solvers/ode_system.h"
 
 namespace rlvsim {
@@ -76,6 +77,10 @@ class TrajectoryRecorder : public OutputSink {
   /// writes every row on the calling thread (file comment).
   TrajectoryRecorder(const RecordableSystem& system, TrajectoryWriter& writer, double flush_interval_s = 1.0,
                      bool threaded = true);
+  /// Writes the signals of `selection` (sim/signal_selection.h; the writer
+  /// must have been opened with selection.specs).
+  TrajectoryRecorder(const RecordableSystem& system, TrajectoryWriter& writer, SignalSelection selection,
+                     double flush_interval_s = 1.0, bool threaded = true);
   ~TrajectoryRecorder() override;
   TrajectoryRecorder(const TrajectoryRecorder&) = delete;
   TrajectoryRecorder& operator=(const TrajectoryRecorder&) = delete;
@@ -122,7 +127,9 @@ class TrajectoryRecorder : public OutputSink {
   double last_t_ = 0.0;
   std::size_t rows_ = 0;
   std::size_t events_ = 0;
-  std::vector<double> row_;  ///< signal row (output thread, or calling thread when not threaded)
+  SignalSelection selection_;
+  std::vector<double> row_;       ///< selected signal row (output thread, or calling thread when not threaded)
+  std::vector<double> full_row_;  ///< the system's whole row, scratch of SignalSelection::evaluate
 
   // Output thread.
   std::shared_ptr<const RecordableSystem> snapshot_;  ///< the mode of the rows being added
