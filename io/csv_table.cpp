@@ -158,12 +158,23 @@ CsvTable read(const std::string& path, const std::vector<std::string>* wanted) {
     throw std::runtime_error(path + ": cannot open CSV file: not a regular file (a device, pipe or socket)");
   }
   constexpr std::uintmax_t kMaxBytes = 1u << 30;
-  if (std::filesystem::file_size(path, ec) > kMaxBytes) {
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (size > kMaxBytes) {
     throw std::runtime_error(path + ": cannot open CSV file: larger than 1 GiB");
   }
   std::ifstream file(path, std::ios::binary);
   if (!file) throw std::runtime_error(path + ": cannot open CSV file for reading");
-  std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  // One block read of the size the file system gives (a character-by-character
+  // istreambuf_iterator copy cost more than parsing a cached table, callgrind);
+  // a file that grew meanwhile is read to its end all the same.
+  std::string bytes(ec ? 0 : static_cast<std::size_t>(size), '\0');
+  file.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  bytes.resize(static_cast<std::size_t>(file.gcount()));
+  if (file.bad()) throw std::runtime_error(path + ": error while reading the file");
+  if (file) {
+    std::string rest((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    bytes += rest;
+  }
   if (file.bad()) throw std::runtime_error(path + ": error while reading the file");
   const std::string key = path + '\n' + (wanted != nullptr ? join(*wanted) : std::string("*"));
   if (std::optional<CsvTable> cached = parsed_cache().find(key, bytes)) return std::move(*cached);
