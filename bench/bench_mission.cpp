@@ -32,7 +32,8 @@
 //     models, integration, 100 Hz HDF5 output to a temporary file, the rows
 //     on the output thread; and again with the rows on the integrating
 //     thread) against the same job's parse + models + integration into the
-//     null sink.
+//     null sink; with every signal and with the kinematic ones
+//     (/output/signals "kinematic", sim/signal_selection.h).
 //
 // --quick: one run per setting, no RK4 1 ms / Euler, which take minutes.
 // --only NAME: the settings whose label contains NAME (repeatable; "rhs",
@@ -414,22 +415,29 @@ int main(int argc, char** argv) {
 
   if (selected(only, "output")) {
     // The whole job as `rlvsim run` does it, at 100 Hz output, against parse +
-    // models + integration into the null sink.
+    // models + integration into the null sink: every signal, and the
+    // kinematic ones (/output/signals, sim/signal_selection.h), each with the
+    // rows on the output thread and on the integrating thread.
     const std::string h5 = (std::filesystem::temp_directory_path() / "bench_mission_output.h5").string();
-    std::vector<double> job_walls, one_thread_walls, null_walls;
+    const std::vector<std::string> selections = {"all", "kinematic"};
+    std::map<std::string, std::vector<double>> walls;  // "<selection>/<threads>"
+    std::vector<double> null_walls;
     for (int i = 0; i < std::max(repeat, 1); ++i) {
-      for (bool output_thread : {true, false}) {
-        rlvsim::JobOptions opt;
-        opt.output_path = h5;
-        opt.overrides.output_rate_hz = 100.0;
-        opt.output_thread = output_thread;
-        std::ostringstream log;
-        const auto t0 = Clock::now();
-        nlohmann::json job_config = rlvsim::default_job_config();
-        job_config["solver"].merge_patch(solver_patch);
-        const rlvsim::JobResult r = rlvsim::run_job(job_config, rlvsim::default_job_data_directory(), opt, log);
-        (output_thread ? job_walls : one_thread_walls).push_back(seconds_since(t0));
-        if (r.exit_code != 0) throw std::runtime_error("job failed: " + log.str());
+      for (const std::string& selection : selections) {
+        for (bool output_thread : {true, false}) {
+          rlvsim::JobOptions opt;
+          opt.output_path = h5;
+          opt.overrides.output_rate_hz = 100.0;
+          opt.overrides.output_signals = selection;
+          opt.output_thread = output_thread;
+          std::ostringstream log;
+          const auto t0 = Clock::now();
+          nlohmann::json job_config = rlvsim::default_job_config();
+          job_config["solver"].merge_patch(solver_patch);
+          const rlvsim::JobResult r = rlvsim::run_job(job_config, rlvsim::default_job_data_directory(), opt, log);
+          walls[selection + (output_thread ? "/thread" : "/inline")].push_back(seconds_since(t0));
+          if (r.exit_code != 0) throw std::runtime_error("job failed: " + log.str());
+        }
       }
       const auto t1 = Clock::now();
       const rlvsim::SimConfig c = mission_config(false, solver_patch);
@@ -437,14 +445,17 @@ int main(int argc, char** argv) {
       null_walls.push_back(seconds_since(t1));
     }
     std::filesystem::remove(h5);
-    const double job = median(job_walls), one = median(one_thread_walls), null = median(null_walls);
-    std::printf("\nwhole job, default settings: %.3f s with 100 Hz HDF5 output (rows on the output thread), %.3f s "
-                "without output (parse + models + integration): output adds %.3f s = %.1f %%\n"
-                "  rows on the integrating thread: %.3f s, output adds %.3f s = %.1f %%\n",
-                job, null, job - null, 100.0 * (job - null) / null, one, one - null, 100.0 * (one - null) / null);
-    out["output"] = {{"job_100hz_wall_s", job}, {"job_without_output_wall_s", null},
-                     {"added_fraction", (job - null) / null}, {"job_100hz_one_thread_wall_s", one},
-                     {"added_fraction_one_thread", (one - null) / null}};
+    const double null = median(null_walls);
+    std::printf("\nwhole job, default settings, without output (parse + models + integration): %.3f s\n", null);
+    for (const std::string& selection : selections) {
+      const double job = median(walls[selection + "/thread"]), one = median(walls[selection + "/inline"]);
+      std::printf("  100 Hz HDF5 output of %-9s signals: %.3f s, output adds %.3f s = %.1f %% (rows on the output "
+                  "thread); %.3f s, adds %.1f %% (rows on the integrating thread)\n",
+                  selection.c_str(), job, job - null, 100.0 * (job - null) / null, one, 100.0 * (one - null) / null);
+      out["output"][selection] = {{"job_100hz_wall_s", job}, {"job_without_output_wall_s", null},
+                                  {"added_fraction", (job - null) / null}, {"job_100hz_one_thread_wall_s", one},
+                                  {"added_fraction_one_thread", (one - null) / null}};
+    }
   }
   if (!json_path.empty()) std::ofstream(json_path) << out.dump(2) << '\n';
   return 0;
