@@ -1,6 +1,7 @@
 #include "model/table.h"
 
 #include <algorithm>
+#include <cassert>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -207,7 +208,7 @@ inline double blend(double a, double b, double t) {
 
 }  // namespace
 
-namespace {
+namespace table_detail {
 
 /// Up to four (node, weight) pairs: the interpolant along one axis as a
 /// weighted sum of the values at its nodes (see the file comment).
@@ -217,6 +218,12 @@ struct AxisWeights {
   std::size_t last_step = 1;  ///< node of w[3] = first + 2 + last_step (0 on a 3-node axis)
   std::array<double, 4> w{1.0, 0.0, 0.0, 0.0};
 };
+
+}  // namespace table_detail
+
+namespace {
+
+using table_detail::AxisWeights;
 
 /// First node of the three-node stencil of node k's slope on an n-node axis.
 inline std::size_t slope_stencil_first(std::size_t k, std::size_t n) {
@@ -299,8 +306,14 @@ inline double contract(const double* v, const AxisWeights* w, const std::size_t*
 }  // namespace
 
 double Table::interpolate_weighted(const double* x, std::size_t derivative_axis) const {
-  const std::size_t dims = axes_.size();
   std::array<AxisWeights, kMaxDimensions> weights{};
+  double decided = 0.0;
+  if (!axis_weights(x, derivative_axis, weights.data(), decided)) return decided;
+  return contract_values(weights.data());
+}
+
+bool Table::axis_weights(const double* x, std::size_t derivative_axis, AxisWeights* weights, double& decided) const {
+  const std::size_t dims = axes_.size();
   for (std::size_t d = 0; d < dims; ++d) {
     const TableAxis& axis = axes_[d];
     const double* b = axis.breakpoints.data();
@@ -308,13 +321,21 @@ double Table::interpolate_weighted(const double* x, std::size_t derivative_axis)
     const bool derivative = d == derivative_axis;
     double xd = x[d];
     if (derivative && axis.edge == EdgePolicy::kClamp && (xd < b[0] || xd > b[nb - 1])) {
-      return 0.0;  // flat beyond a clamped end
+      decided = 0.0;  // flat beyond a clamped end
+      return false;
     }
-    if (!apply_edge_policy(d, xd)) return std::numeric_limits<double>::quiet_NaN();
+    if (!apply_edge_policy(d, xd)) {
+      decided = std::numeric_limits<double>::quiet_NaN();
+      return false;
+    }
     AxisWeights& a = weights[d];
     if (nb == 1) {
-      if (derivative) return 0.0;
-      continue;  // one node, weight 1
+      if (derivative) {
+        decided = 0.0;
+        return false;
+      }
+      a = AxisWeights{};  // one node, weight 1
+      continue;
     }
     const std::size_t i = cell_of(b, nb, xd);
     if (!slope_coefficients_[d].empty()) {
@@ -328,12 +349,16 @@ double Table::interpolate_weighted(const double* x, std::size_t derivative_axis)
                        : std::array<double, 4>{1.0 - t, t, 0.0, 0.0};
     }
   }
+  return true;
+}
+
+double Table::contract_values(const AxisWeights* weights) const {
   const double* v = values_.data();
-  switch (dims) {
-    case 1: return contract<1>(v, weights.data(), stride_.data(), 0);
-    case 2: return contract<2>(v, weights.data(), stride_.data(), 0);
-    case 3: return contract<3>(v, weights.data(), stride_.data(), 0);
-    case 4: return contract<4>(v, weights.data(), stride_.data(), 0);
+  switch (axes_.size()) {
+    case 1: return contract<1>(v, weights, stride_.data(), 0);
+    case 2: return contract<2>(v, weights, stride_.data(), 0);
+    case 3: return contract<3>(v, weights, stride_.data(), 0);
+    case 4: return contract<4>(v, weights, stride_.data(), 0);
     default: return v[0];
   }
 }
@@ -510,13 +535,19 @@ void Table::at_same_axes(std::span<const Table* const> tables, std::span<const A
   if (tables.empty()) return;
   if (out.size() != tables.size()) throw std::invalid_argument("Table::at_same_axes: one output per table expected");
   const Table& first = *tables[0];
-  bool together = first.all_linear_ && where.size() == first.axes_.size();
+  bool together = where.size() == first.axes_.size();
   for (const Table* t : tables) {
     // Equal keys: equal numbers of axes and of breakpoints on each, so equal
-    // strides, corner steps and sizes (the layout is all the blend needs).
+    // strides, corner steps and sizes, and equal all_linear_ (the layout is
+    // all the blend and the contraction need; same_axis the caller's part).
     if (first.layout_key_ != kNoLayoutKey && t->layout_key_ == first.layout_key_) continue;
-    together = together && t->all_linear_ && t->axes_.size() == first.axes_.size() && t->stride_ == first.stride_ &&
-               t->corner_step_ == first.corner_step_ && t->values_.size() == first.values_.size();
+    together = together && t->all_linear_ == first.all_linear_ && t->axes_.size() == first.axes_.size() &&
+               t->stride_ == first.stride_ && t->corner_step_ == first.corner_step_ &&
+               t->values_.size() == first.values_.size();
+  }
+  if (together && !first.all_linear_) {
+    first.at_same_axes_weighted(tables, where, out);
+    return;
   }
   bool nan = false;
   for (const AxisLocation& w : where) nan = nan || w.nan;
@@ -536,6 +567,37 @@ void Table::at_same_axes(std::span<const Table* const> tables, std::span<const A
     case 3: first.blend_cells<3>(base, t.data(), tables, out.data()); break;
     default: first.blend_cells<4>(base, t.data(), tables, out.data()); break;
   }
+}
+
+void Table::at_same_axes_weighted(std::span<const Table* const> tables, std::span<const AxisLocation> where,
+                                  std::span<double> out) const {
+  // What at(where) does on a table with a cubic axis, interpolate_weighted at
+  // the queries as given, with its two halves apart: the weights of each axis
+  // (edge policy, search, Hermite basis and slope stencils) from this table,
+  // then each table's own contraction with them. The weights depend on the
+  // axis alone: breakpoints, edge policy and interpolation, and the slope
+  // coefficients, which the constructor computes from the breakpoints only
+  // (Bessel's slopes are linear in the values, so their stencil weights do
+  // not depend on the values). Tables with the same axes (same_axis)
+  // therefore have the same weights, and tables[k]'s contraction is the one
+  // of its own interpolate_weighted.
+  assert(std::all_of(tables.begin(), tables.end(), [&](const Table* t) {
+    for (std::size_t d = 0; d < axes_.size(); ++d) {
+      if (!t->same_axis(d, *this, d)) return false;
+    }
+    return true;
+  }));  // the caller's part (table.h): comparing every breakpoint on every call would cost what sharing saves
+  std::array<double, kMaxDimensions> x{};
+  for (std::size_t d = 0; d < where.size(); ++d) x[d] = where[d].x;
+  std::array<AxisWeights, kMaxDimensions> weights{};
+  double decided = 0.0;
+  // std::out_of_range under kError names this table, tables[0], the first the
+  // one-by-one look-ups would ask.
+  if (!axis_weights(x.data(), kMaxDimensions, weights.data(), decided)) {
+    std::fill(out.begin(), out.end(), decided);  // NaN for every table
+    return;
+  }
+  for (std::size_t k = 0; k < tables.size(); ++k) out[k] = tables[k]->contract_values(weights.data());
 }
 
 double Table::at(std::span<const AxisLocation> where) const {

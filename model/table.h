@@ -66,7 +66,11 @@
 // Table may be shared by many threads and called from a pure right-hand side.
 // Cost: one search per axis (a branchless count of the breakpoints below the
 // query on axes of up to 32 breakpoints, a binary search on longer ones) plus
-// 2^D - 1 linear blends.
+// 2^D - 1 linear blends; with a cubic axis, per axis the search and the
+// weights of up to four nodes (the Hermite basis and the slope stencils),
+// then a weighted sum of up to 4^D values. Several tables with the same axes
+// share the searches and the weights (Table::at_same_axes): each further
+// table costs only its blend or its weighted sum.
 
 #include <array>
 #include <cstddef>
@@ -115,6 +119,11 @@ struct AxisLocation {
   bool nan = false;      ///< the query is NaN: a lookup through this location is NaN
 };
 
+namespace table_detail {
+/// One axis's interpolant as weights on its nodes (defined in table.cpp).
+struct AxisWeights;
+}  // namespace table_detail
+
 class Table {
  public:
   static constexpr std::size_t kMaxDimensions = 4;
@@ -159,7 +168,8 @@ class Table {
   /// central_slope bit for bit, from locations of every axis (where[d] =
   /// locate(d, x_d), or the location of an axis for which same_axis holds).
   /// Cheaper when several tables share the locations: the lookup is then the
-  /// corner blend alone (on a table with a cubic axis it is the full lookup).
+  /// corner blend alone (on a table with a cubic axis it is the full lookup;
+  /// at_same_axes shares its weights among tables).
   /// locate() applies the axis's edge policy (std::out_of_range under kError);
   /// where.size() must equal dimensions() (std::invalid_argument otherwise).
   AxisLocation locate(std::size_t axis, double x) const;
@@ -167,10 +177,15 @@ class Table {
   double right_slope(std::span<const AxisLocation> where, std::size_t axis) const;
   double central_slope(std::span<const AxisLocation> where, std::size_t axis) const;
   /// Several tables with the same axes (same_axis on every axis, as the
-  /// coefficients of one data file) at one located point: out[k] =
-  /// tables[k]->at(where), bit for bit, with the cell's corner offsets found
-  /// once. Tables whose axes differ from tables[0]'s in size, or that have a
-  /// cubic axis, are looked up one by one.
+  /// coefficients of one data file: the caller's part, checked only in
+  /// debug builds) at one located point: out[k] = tables[k]->at(where), bit
+  /// for bit, also its NaN and its std::out_of_range (naming tables[0]).
+  /// All linear: the cell's corner offsets found once, then each table's
+  /// corner blend. With a cubic axis: the weights of every axis (edge policy,
+  /// search, cubic weights) computed once, from tables[0] at where[d].x, then
+  /// each table's weighted sum, the arithmetic of its own at(). Tables whose
+  /// axes differ from tables[0]'s in size or in all_linear() are looked up
+  /// one by one.
   static void at_same_axes(std::span<const Table* const> tables, std::span<const AxisLocation> where,
                            std::span<double> out);
   /// Whether axis d of this table and axis other_d of `other` are the same
@@ -216,8 +231,20 @@ class Table {
   double one_sided_slope_located(std::span<const AxisLocation> where, std::size_t axis, bool right) const;
   void check_located(std::span<const AxisLocation> where, std::size_t axis) const;
   /// The general tensor-product path (some axis cubic); derivative_axis <
-  /// dimensions() differentiates along that axis instead.
+  /// dimensions() differentiates along that axis instead. It is
+  /// axis_weights, then contract_values.
   double interpolate_weighted(const double* x, std::size_t derivative_axis) const;
+  /// The weights of every axis at the queries x (weights[0..D-1]), after the
+  /// edge policy (std::out_of_range under kError); false when the look-up
+  /// needs no sum, with its value in `decided` (NaN for a NaN query; for the
+  /// derivative 0 beyond a clamped end and along a 1-point axis).
+  bool axis_weights(const double* x, std::size_t derivative_axis, table_detail::AxisWeights* weights,
+                    double& decided) const;
+  /// The stored values summed with the weights of every axis.
+  double contract_values(const table_detail::AxisWeights* weights) const;
+  /// at_same_axes for tables of this table's layout with a cubic axis.
+  void at_same_axes_weighted(std::span<const Table* const> tables, std::span<const AxisLocation> where,
+                             std::span<double> out) const;
   /// The edge policy of axis d on the query xd (clamped in place under
   /// kClamp); false for a NaN query (the lookup is NaN), std::out_of_range
   /// outside the range under kError.
@@ -244,7 +271,8 @@ class Table {
   std::uint64_t layout_key_ = 0;
   static constexpr std::uint64_t kNoLayoutKey = ~std::uint64_t{0};
   /// [1/axis unit] per cubic axis (empty otherwise): node k's slope as weights
-  /// on its three-node stencil (see table.cpp).
+  /// on its three-node stencil (see table.cpp). From the breakpoints alone,
+  /// so tables with the same axis have the same ones (at_same_axes).
   std::array<std::vector<std::array<double, 3>>, kMaxDimensions> slope_coefficients_{};
 };
 

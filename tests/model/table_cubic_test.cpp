@@ -19,15 +19,23 @@
 //   - Extrapolation continues linearly with the end node's value and slope.
 // Tolerance: rounding only. The weights sum to 1 in exact arithmetic; a few
 // tens of ulps of the largest magnitude involved (kRoundoff).
+//
+// Table::at_same_axes on tables with a cubic axis is a faster route to each
+// table's own look-up, so the truth there is that look-up, bit for bit (no
+// tolerance), also its NaN and its std::out_of_range message.
 
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "model/table.h"
+#include "tests/model/random_table.h"
+#include "tests/same_bits.h"
 
 namespace rlvsim {
 namespace {
@@ -147,6 +155,126 @@ TEST_CASE("beyond the ends: clamp holds the end value with zero slope, extrapola
   const Table errors("err", {cubic_axis("x", kX, EdgePolicy::kError)}, values);
   CHECK_THROWS_AS(errors.at(8.0), std::out_of_range);
   CHECK(std::isnan(clamped.at(std::nan(""))));
+}
+
+/// The axes with an edge policy drawn from all three on each (a 1-point axis stays clamped, table.h).
+std::vector<TableAxis> with_any_edge(std::vector<TableAxis> axes, std::mt19937_64& rng) {
+  constexpr std::array<EdgePolicy, 3> kEdges = {EdgePolicy::kClamp, EdgePolicy::kError, EdgePolicy::kExtrapolate};
+  for (TableAxis& a : axes) {
+    if (a.breakpoints.size() > 1) a.edge = kEdges[rng() % kEdges.size()];
+  }
+  return axes;
+}
+
+/// The what() of the std::out_of_range that f throws, "" if it returns.
+template <class F>
+std::string out_of_range_of(F&& f) {
+  try {
+    f();
+  } catch (const std::out_of_range& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST_CASE("at_same_axes on tables with cubic axes gives each table's own look-up bit for bit") {
+  std::mt19937_64 rng(20260214);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  int compared = 0, thrown = 0, nan = 0, mixed = 0;
+  for (std::size_t dims = 1; dims <= 4; ++dims) {
+    for (int k = 0; k < 60; ++k) {
+      // Each axis of 3 or more breakpoints cubic with chance 1/2: cubic and mixed cubic-linear tables.
+      const Table shape = test::random_table(rng, dims, test::RandomCubicAxes::kThreeOrMoreBreakpoints);
+      if (shape.all_linear()) continue;  // the corner blend: table_located_test
+      bool has_linear = false;
+      for (const TableAxis& a : shape.axes()) has_linear = has_linear || a.interpolation == TableInterpolation::kLinear;
+      mixed += has_linear ? 1 : 0;
+      const std::vector<TableAxis> axes = with_any_edge(shape.axes(), rng);
+      std::vector<Table> tables;
+      const std::size_t count = 1 + rng() % 5;
+      for (std::size_t m = 0; m < count; ++m) {
+        std::vector<double> values(shape.values().size());
+        for (double& v : values) v = u(rng);
+        tables.emplace_back("t" + std::to_string(m), axes, values);
+      }
+      std::vector<const Table*> pointers;
+      for (const Table& t : tables) pointers.push_back(&t);
+      for (int q = 0; q < 40; ++q) {
+        std::vector<double> x;
+        for (const TableAxis& a : axes) x.push_back(test::random_coordinate(rng, a.breakpoints, 0.05));
+        // Truth: each table's own look-up (the first to throw is t0's).
+        std::vector<double> own(count);
+        const std::string own_error = out_of_range_of([&] {
+          for (std::size_t m = 0; m < count; ++m) own[m] = tables[m](x);
+        });
+        // From bare coordinates (a location with x alone): at_same_axes applies
+        // the edge policy itself, axis by axis as at(x) does.
+        std::vector<double> bare(count, 7.0);
+        const std::string bare_error = out_of_range_of([&] {
+          std::vector<AxisLocation> where(dims);
+          for (std::size_t d = 0; d < dims; ++d) where[d].x = x[d];
+          Table::at_same_axes(pointers, where, bare);
+        });
+        CHECK(bare_error == own_error);
+        // Located as a caller does: locate() applies each axis's edge policy by
+        // itself, so it throws also where an earlier NaN axis makes at(x) NaN.
+        std::vector<AxisLocation> where;
+        const std::string locate_error = out_of_range_of([&] {
+          for (std::size_t d = 0; d < dims; ++d) where.push_back(tables[0].locate(d, x[d]));
+        });
+        std::vector<double> located(count, 7.0);
+        if (locate_error.empty()) {
+          CHECK(own_error.empty());
+          Table::at_same_axes(pointers, where, located);
+        } else {
+          CHECK((locate_error == own_error || (own_error.empty() && std::isnan(own[0]))));
+        }
+        if (!own_error.empty()) {
+          CHECK(own_error.find("table 't0'") == 0);
+          ++thrown;
+          continue;
+        }
+        nan += std::isnan(own[0]) ? 1 : 0;
+        for (std::size_t m = 0; m < count; ++m) {
+          INFO("dims " << dims << " table " << m << ": own " << own[m] << " located " << located[m] << " bare "
+                       << bare[m]);
+          CHECK(test::same_bits(bare[m], own[m]));
+          if (locate_error.empty()) CHECK(test::same_bits(located[m], own[m]));
+          ++compared;
+        }
+      }
+    }
+  }
+  // The random draws reach every case (counts of this seed; a failure here means the draws changed).
+  CHECK(compared > 5000);
+  CHECK(thrown > 100);
+  CHECK(nan > 50);
+  CHECK(mixed > 20);
+}
+
+TEST_CASE("at_same_axes with cubic axes throws std::out_of_range naming the first table under edge policy error") {
+  std::vector<double> a, b;
+  for (double x : kX) {
+    a.push_back(quad_x(x));
+    b.push_back(-quad_x(x));
+  }
+  const Table first("first", {cubic_axis("x", kX, EdgePolicy::kError)}, a);
+  const Table second("second", {cubic_axis("x", kX, EdgePolicy::kError)}, b);
+  const std::array<const Table*, 2> both{&first, &second};
+  std::array<double, 2> out{};
+  for (const double x : {-1.5, 8.0, std::nan("")}) {
+    std::array<AxisLocation, 1> where{};
+    where[0].x = x;
+    CHECK_THROWS_WITH_AS(Table::at_same_axes(both, where, out), doctest::Contains("table 'first'"), std::out_of_range);
+    CHECK_THROWS_AS(first.locate(0, x), std::out_of_range);
+  }
+  // At the ends and inside: the values, each table's own.
+  for (const double x : {-1.0, 0.7, 7.5}) {
+    const std::array<AxisLocation, 1> where{first.locate(0, x)};
+    Table::at_same_axes(both, where, out);
+    CHECK(test::same_bits(out[0], first.at(x)));
+    CHECK(test::same_bits(out[1], second.at(x)));
+  }
 }
 
 TEST_CASE("interpolation words parse and print both ways") {
