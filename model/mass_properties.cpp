@@ -4,6 +4,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <span>
 #include <stdexcept>
 #include <utility>
 
@@ -148,12 +149,23 @@ double MassProperties::key_value(double time_s, double mass_kg) const {
 
 MassPropertiesState MassProperties::evaluate(double time_s, double mass_kg) const {
   const double k = key_value(time_s, mass_kg);
+  // Every quantity's table has the same key axis (constructor): one location
+  // and one set of weights serve all, the numbers of tables_[q].at(k) bit for
+  // bit (Table::at_same_axes). Key mass: quantity 0 (the time) is not needed,
+  // the mass is the query itself.
+  const std::size_t first = parameters_.key == MassPropertiesKey::kTime ? 0 : 1;
+  std::array<const Table*, kQuantities> tables{};
+  for (std::size_t q = 0; q < kQuantities; ++q) tables[q] = &tables_[q];
+  // Under kError out of range this throws naming tables_[first], the first one-by-one look-up.
+  const AxisLocation where = tables_[first].locate(0, k);
+  std::array<double, kQuantities> v{};
+  Table::at_same_axes(std::span<const Table* const>(tables).subspan(first), std::span<const AxisLocation>(&where, 1),
+                      std::span<double>(v).subspan(first));
   MassPropertiesState s;
-  s.mass_kg = parameters_.key == MassPropertiesKey::kTime ? tables_[0].at(k) : mass_kg;
-  s.cm_body_m = {tables_[1].at(k), tables_[2].at(k), tables_[3].at(k)};
+  s.mass_kg = first == 0 ? v[0] : mass_kg;
+  s.cm_body_m = {v[1], v[2], v[3]};
   if (!parameters_.cg_offset_body_m.isZero(0.0)) s.cm_body_m += parameters_.cg_offset_body_m;
-  s.inertia.inertia_kg_m2 = inertia_tensor(tables_[4].at(k), tables_[5].at(k), tables_[6].at(k),
-                                           tables_[7].at(k), tables_[8].at(k), tables_[9].at(k));
+  s.inertia.inertia_kg_m2 = inertia_tensor(v[4], v[5], v[6], v[7], v[8], v[9]);
   if (parameters_.inertia_scale != 1.0) s.inertia.inertia_kg_m2 *= parameters_.inertia_scale;
   s.inertia.inverse_inertia_1_kg_m2 = s.inertia.inertia_kg_m2.inverse();
   return s;

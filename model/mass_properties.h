@@ -12,7 +12,8 @@
 // defined as integrals (Ixy = integral x y dm about the CM; DAVE-ML/NESC sign),
 // so that (model/rigid_body.h inertia_tensor())
 //     I = [[Ixx, -Ixy, -Ixz], [-Ixy, Iyy, -Iyz], [-Ixz, -Iyz, Izz]].
-// Each quantity is interpolated linearly (shared Table) in the key:
+// Each quantity is interpolated in the key by a Table, linearly by default
+// (cubic on request, MassPropertiesParameters::interpolation):
 //   key time   the query is the flight time t [s] since the table's epoch
 //              (for the stack: since ignition); mass_kg is the table's m(t);
 //   key mass   the query is the instantaneous mass m [kg] (the integrated mass
@@ -55,7 +56,9 @@
 // row a positive definite inertia tensor whose principal moments obey the
 // triangle inequality (largest <= sum of the others, to 1e-9 of the trace).
 // evaluate() and rates() are const, allocation-free and depend only on their
-// arguments.
+// arguments. evaluate() locates the key once and computes its interpolation
+// weights once for all ten quantities, whose tables share the key axis
+// (Table::at_same_axes), with the numbers of ten separate look-ups bit for bit.
 
 #include <cstddef>
 #include <string>

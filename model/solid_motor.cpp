@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <span>
 #include <stdexcept>
 #include <utility>
 
@@ -186,12 +187,19 @@ SolidMotorOutput SolidMotor::evaluate(const SolidMotorInput& in) const {
   // Burn-rate and thrust scales (file comment): the tables at k t_b.
   const double k = parameters_.burn_rate_scale;
   const double t_table = k * t_b;
-  out.thrust_vac_N = (parameters_.thrust_scale * k) * thrust_vac_N_.at(t_table);
-  out.mdot_propellant_kg_s = k * mdot_propellant_kg_s_.at(t_table);
-  out.mdot_consumable_kg_s = k * mdot_consumable_kg_s_.at(t_table);
+  // The five columns share the burn-time axis (column_table): one location
+  // and one set of weights, the numbers of five look-ups bit for bit.
+  const std::array<const Table*, 5> tables{&thrust_vac_N_, &mdot_propellant_kg_s_, &mdot_consumable_kg_s_,
+                                           &propellant_mass_kg_, &consumable_mass_kg_};
+  const AxisLocation where = thrust_vac_N_.locate(0, t_table);
+  std::array<double, 5> v{};
+  Table::at_same_axes(tables, std::span<const AxisLocation>(&where, 1), v);
+  out.thrust_vac_N = (parameters_.thrust_scale * k) * v[0];
+  out.mdot_propellant_kg_s = k * v[1];
+  out.mdot_consumable_kg_s = k * v[2];
   out.mdot_kg_s = out.mdot_propellant_kg_s + out.mdot_consumable_kg_s;
-  out.propellant_mass_kg = propellant_mass_kg_.at(t_table);
-  out.consumable_mass_kg = consumable_mass_kg_.at(t_table);
+  out.propellant_mass_kg = v[3];
+  out.consumable_mass_kg = v[4];
 
   // Pressure correction and direction (section 3.5).
   out.thrust_N = out.thrust_vac_N - in.ambient_pressure_Pa * parameters_.nozzle_exit_area_m2;

@@ -96,7 +96,9 @@
 // internal-flow terms of the variable-mass equations (MassProperties::rates()
 // gives dI/dt should the mission want them); SITVC injectant
 // consumption is not modelled (its mass is counted as inert).
-// evaluate() is const, allocation-free and depends only on its arguments.
+// evaluate() is const, allocation-free and depends only on its arguments; its
+// five columns share one location and one set of interpolation weights on the
+// burn-time axis (Table::at_same_axes), the numbers of five look-ups bit for bit.
 
 #include <cstddef>
 #include <string>

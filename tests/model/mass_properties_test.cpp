@@ -15,21 +15,29 @@
 //     textbook formulas of a thick tube and a thin shell and the parallel-axis
 //     theorem about the nose tip (geometry: config/wbrv/mass/README.md).
 //  4. A two-row table built here, whose blends and slopes are worked by hand.
+//  5. evaluate() shares one location and one set of weights among its ten
+//     look-ups; the truth is the ten look-ups done one by one on Tables built
+//     as the constructor builds them, bit for bit (and the same exception).
 // Tolerances are named below with their reasons.
 
 #include "model/mass_properties.h"
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 
 #include "io/csv_table.h"
+#include "tests/same_bits.h"
 
 namespace rlvsim {
 namespace {
@@ -102,6 +110,64 @@ MassPropertiesParameters two_rows() {
 bool physical(const Eigen::Matrix3d& I) {
   const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
   return ev[0] > 0.0 && ev[2] <= ev[0] + ev[1] + kTriangleSlack * ev.sum();
+}
+
+/// MassProperties::evaluate as ten separate look-ups (Truth 5): the tables
+/// of the constructor (key column increasing, the same names and axis), each
+/// asked on its own, in the order of the look-ups before they were shared.
+class OneByOne {
+ public:
+  explicit OneByOne(const MassPropertiesParameters& p) : p_(p) {
+    const MassPropertiesTable& t = p.table;
+    const bool by_time = p.key == MassPropertiesKey::kTime;
+    const std::vector<double>& key = by_time ? t.time_s : t.mass_kg;
+    const bool reverse = key.size() > 1 && key[1] < key[0];
+    auto ordered = [&](std::vector<double> v) {
+      if (reverse) std::reverse(v.begin(), v.end());
+      return v;
+    };
+    const char* key_name = by_time ? "time_s" : "mass_kg";
+    const EdgePolicy edge = key.size() == 1 ? EdgePolicy::kClamp : p.edge;
+    const std::array<std::pair<const char*, const std::vector<double>*>, 10> columns{{
+        by_time ? std::pair{"mass_kg", &t.mass_kg} : std::pair{"time_s", &t.time_s},
+        {"x_cg_m", &t.x_cg_m}, {"y_cg_m", &t.y_cg_m}, {"z_cg_m", &t.z_cg_m},
+        {"Ixx_kg_m2", &t.Ixx_kg_m2}, {"Iyy_kg_m2", &t.Iyy_kg_m2}, {"Izz_kg_m2", &t.Izz_kg_m2},
+        {"Ixy_kg_m2", &t.Ixy_kg_m2}, {"Ixz_kg_m2", &t.Ixz_kg_m2}, {"Iyz_kg_m2", &t.Iyz_kg_m2}}};
+    for (const auto& [name, values] : columns) {
+      tables_.emplace_back(std::string(name) + "(" + key_name + ") from " + t.source,
+                           std::vector<TableAxis>{TableAxis{key_name, ordered(key), edge, p.interpolation}},
+                           ordered(*values));
+    }
+  }
+
+  MassPropertiesState evaluate(double time_s, double mass_kg) const {
+    const bool by_time = p_.key == MassPropertiesKey::kTime;
+    const double k = by_time ? p_.time_scale * time_s : mass_kg;
+    MassPropertiesState s;
+    s.mass_kg = by_time ? tables_[0].at(k) : mass_kg;
+    s.cm_body_m = {tables_[1].at(k), tables_[2].at(k), tables_[3].at(k)};
+    if (!p_.cg_offset_body_m.isZero(0.0)) s.cm_body_m += p_.cg_offset_body_m;
+    s.inertia.inertia_kg_m2 = inertia_tensor(tables_[4].at(k), tables_[5].at(k), tables_[6].at(k),
+                                             tables_[7].at(k), tables_[8].at(k), tables_[9].at(k));
+    if (p_.inertia_scale != 1.0) s.inertia.inertia_kg_m2 *= p_.inertia_scale;
+    s.inertia.inverse_inertia_1_kg_m2 = s.inertia.inertia_kg_m2.inverse();
+    return s;
+  }
+
+ private:
+  MassPropertiesParameters p_;
+  std::vector<Table> tables_;
+};
+
+/// Every number of a and b has the same bits (a NaN query: both NaN).
+bool same_bits(const MassPropertiesState& a, const MassPropertiesState& b) {
+  bool same = test::same_bits_or_both_nan(a.mass_kg, b.mass_kg);
+  for (int i = 0; i < 3; ++i) same = same && test::same_bits_or_both_nan(a.cm_body_m[i], b.cm_body_m[i]);
+  for (int i = 0; i < 9; ++i) {
+    same = same && test::same_bits_or_both_nan(a.inertia.inertia_kg_m2(i), b.inertia.inertia_kg_m2(i)) &&
+           test::same_bits_or_both_nan(a.inertia.inverse_inertia_1_kg_m2(i), b.inertia.inverse_inertia_1_kg_m2(i));
+  }
+  return same;
 }
 
 template <class F>
@@ -234,6 +300,55 @@ TEST_CASE("a two-row table blends and differentiates as worked by hand") {
   const MassProperties strict(pe);
   CHECK_THROWS_AS(strict.evaluate(20.0, 0.0), std::out_of_range);
   CHECK_THROWS_AS(strict.rates(-1.0, 0.0, 0.0), std::out_of_range);
+}
+
+TEST_CASE("evaluate equals ten one-by-one table look-ups bit for bit, by time and by mass, linear and cubic") {
+  int compared = 0, thrown = 0;
+  for (const std::string& file : {kStackFile, kWingedBodyFile}) {
+    for (const MassPropertiesKey key : {MassPropertiesKey::kTime, MassPropertiesKey::kMass}) {
+      for (const TableInterpolation interpolation : {TableInterpolation::kLinear, TableInterpolation::kCubic}) {
+        for (const EdgePolicy edge : {EdgePolicy::kClamp, EdgePolicy::kError}) {
+          for (const bool dispersed : {false, true}) {
+            MassPropertiesParameters p = from_file(file, key);
+            p.interpolation = interpolation;
+            p.edge = edge;
+            if (dispersed) {
+              p.cg_offset_body_m = {0.013, -0.002, 0.004};
+              p.inertia_scale = 1.07;
+              p.time_scale = 0.96;
+            }
+            const MassProperties shared(p);
+            const OneByOne reference(p);
+            // Inside, at every row, beyond both ends, and NaN.
+            std::vector<double> times, masses;
+            for (double t = -2.0; t <= 95.0; t += 0.37) times.push_back(t);
+            for (double m = 1700.0; m <= 12900.0; m += 13.7) masses.push_back(m);
+            times.insert(times.end(), p.table.time_s.begin(), p.table.time_s.end());
+            masses.insert(masses.end(), p.table.mass_kg.begin(), p.table.mass_kg.end());
+            times.push_back(std::nan(""));
+            masses.push_back(std::nan(""));
+            const std::vector<double>& queries = key == MassPropertiesKey::kTime ? times : masses;
+            for (const double q : queries) {
+              const double time_s = key == MassPropertiesKey::kTime ? q : 1.0;
+              const double mass_kg = key == MassPropertiesKey::kMass ? q : 5000.0;
+              const std::string expected_error = error_of([&] { reference.evaluate(time_s, mass_kg); });
+              const std::string error = error_of([&] { shared.evaluate(time_s, mass_kg); });
+              CHECK(error == expected_error);
+              if (expected_error != "(no exception)") {
+                ++thrown;
+                continue;
+              }
+              INFO(file << " key " << (key == MassPropertiesKey::kTime ? "time" : "mass") << " query " << q);
+              CHECK(same_bits(shared.evaluate(time_s, mass_kg), reference.evaluate(time_s, mass_kg)));
+              ++compared;
+            }
+          }
+        }
+      }
+    }
+  }
+  CHECK(compared > 5000);
+  CHECK(thrown > 100);  // kError beyond the ends and at NaN: the same message, naming the same table
 }
 
 TEST_CASE("a non-physical or badly ordered table row is rejected, naming the file and line") {

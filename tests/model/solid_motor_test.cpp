@@ -16,6 +16,9 @@
 //     with the 0.5 s breakpoints, exact for the piecewise-linear table up to
 //     rounding): total impulse and propellant burnt, independent of the
 //     model's trapezoidal sums and of the mass column.
+//  4. evaluate() looks its five columns up with one shared location and one
+//     set of weights; the truth is each column's Table asked on its own, bit
+//     for bit.
 // Tolerances are named below with their reasons.
 
 #include "model/solid_motor.h"
@@ -27,10 +30,13 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
 #include "io/csv_table.h"
+#include "model/table.h"
+#include "tests/same_bits.h"
 #include "tests/shared_data.h"
 
 namespace rlvsim {
@@ -313,6 +319,42 @@ TEST_CASE("the motor gives no thrust or mass flow before ignition and after burn
   // 69394.1 N) until the mission switches the mode at the root of g_burnout.
   CHECK(motor.evaluate(burning_at(91.05)).thrust_vac_N == 69394.1);
   CHECK(error_of([&] { motor.evaluate(burning_at(-0.1)); }).find("before ignition") != std::string::npos);
+}
+
+TEST_CASE("the five columns equal their tables looked up one by one, bit for bit, linear and cubic") {
+  int compared = 0;
+  for (const TableInterpolation interpolation : {TableInterpolation::kLinear, TableInterpolation::kCubic}) {
+    for (const double k : {1.0, 1.03}) {
+      SolidMotorParameters p = shipped_parameters();
+      p.interpolation = interpolation;
+      p.burn_rate_scale = k;
+      p.thrust_scale = 0.98;
+      const SolidMotor motor(p);
+      // The tables of the constructor, each asked on its own.
+      auto column = [&](const std::vector<double>& values) {
+        return Table("column", {TableAxis{"burn_time_s", p.table.burn_time_s, EdgePolicy::kClamp, interpolation}},
+                     values);
+      };
+      const Table thrust = column(p.table.thrust_vac_N), mdot_p = column(p.table.mdot_propellant_kg_s),
+                  mdot_c = column(p.table.mdot_consumable_kg_s), m_p = column(p.table.propellant_mass_kg),
+                  m_c = column(p.table.consumable_mass_kg);
+      std::vector<double> times(p.table.burn_time_s);  // every breakpoint
+      for (double t = 0.0; t <= 95.0; t += 0.173) times.push_back(t);  // inside and beyond the end
+      times.push_back(std::nan(""));
+      for (const double t_b : times) {
+        const SolidMotorOutput out = motor.evaluate(burning_at(t_b));
+        const double t_table = k * t_b;
+        INFO("t_b " << t_b);
+        CHECK(test::same_bits_or_both_nan(out.thrust_vac_N, (p.thrust_scale * k) * thrust.at(t_table)));
+        CHECK(test::same_bits_or_both_nan(out.mdot_propellant_kg_s, k * mdot_p.at(t_table)));
+        CHECK(test::same_bits_or_both_nan(out.mdot_consumable_kg_s, k * mdot_c.at(t_table)));
+        CHECK(test::same_bits_or_both_nan(out.propellant_mass_kg, m_p.at(t_table)));
+        CHECK(test::same_bits_or_both_nan(out.consumable_mass_kg, m_c.at(t_table)));
+        ++compared;
+      }
+    }
+  }
+  CHECK(compared > 2000);
 }
 
 TEST_CASE("a table whose mass column disagrees with its flow names the file and line") {
