@@ -153,6 +153,31 @@ TEST_CASE("A long table is the same whatever the order of its rows") {
   CHECK(a.axis(0).breakpoints == std::vector<double>{0.5, 2.0});
 }
 
+TEST_CASE("A long table read again from a changed file holds the new values (the table cache keys on the bits)") {
+  // Truth: the file's own values. table_from_long_csv reuses a table built
+  // from bitwise the same columns; any change, even -0 for +0, rebuilds it.
+  const std::string path = scratch().write("changing.csv", kGoodBasic);
+  const Table first = table_from_long_csv(read_csv_table(path), {"mach", "alpha_deg"}, "CL", "t");
+  const Table again = table_from_long_csv(read_csv_table(path), {"mach", "alpha_deg"}, "CL", "t");
+  CHECK(first.values() == std::vector<double>{0.0, 0.4, 0.0, 0.3});
+  CHECK(again.values() == first.values());
+  // Same lines, one value changed; then only the sign of a zero.
+  scratch().write("changing.csv",
+                  "# test table\nmach,alpha_deg,CL,CD,Cm\n0.5,0,0.0,0.05,0.01\n0.5,10,0.45,0.08,0.0\n"
+                  "2.0,0,0.0,0.10,0.02\n2.0,10,0.3,0.12,-0.01\n");
+  const Table changed = table_from_long_csv(read_csv_table(path), {"mach", "alpha_deg"}, "CL", "t");
+  CHECK(changed.values() == std::vector<double>{0.0, 0.45, 0.0, 0.3});
+  scratch().write("changing.csv",
+                  "# test table\nmach,alpha_deg,CL,CD,Cm\n0.5,0,-0.0,0.05,0.01\n0.5,10,0.45,0.08,0.0\n"
+                  "2.0,0,0.0,0.10,0.02\n2.0,10,0.3,0.12,-0.01\n");
+  const Table signed_zero = table_from_long_csv(read_csv_table(path), {"mach", "alpha_deg"}, "CL", "t");
+  CHECK_FALSE(std::signbit(changed.values()[0]));
+  CHECK(std::signbit(signed_zero.values()[0]));  // -0 as written, not the cached +0
+  // Another value column or name of the same file is its own table.
+  const Table cd = table_from_long_csv(read_csv_table(path), {"mach", "alpha_deg"}, "CD", "t");
+  CHECK(cd.values() == std::vector<double>{0.05, 0.08, 0.10, 0.12});
+}
+
 TEST_CASE("An unknown key, a missing table key and a wrong value name their JSON path") {
   nlohmann::json j = basic_only("x.csv");
   j["reference_area"] = 7.6;
