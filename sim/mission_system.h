@@ -114,8 +114,9 @@ class MissionSystem : public RecordableSystem {
     /// angles), the heat flux, the actuator positions and the booster's
     /// position. Mass properties, propulsion, loads, sensors, guidance,
     /// autopilot and allocation are not evaluated: what they fill in is NaN.
-    /// No derivatives (ydot must be empty). About a tenth of a kOutput
-    /// evaluation of the winged body (callgrind, README Performance).
+    /// No derivatives (ydot must be empty). About 4,700 instructions
+    /// against some 30,000 for a kOutput evaluation of the winged body
+    /// (callgrind, README Performance).
     kKinematics,
   };
 
