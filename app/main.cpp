@@ -46,6 +46,7 @@
 #include "rlvsim/version.h"
 #include "sim/default_config.h"
 #include "sim/job.h"
+#include "sim/signal_selection.h"
 #include "sim/sim_config.h"
 #include "sim/six_dof_system.h"
 #include "sim/trajectory_comparison.h"
@@ -72,6 +73,7 @@ int command_check(const std::string& config_path) {
   try {
     const rlvsim::SimConfig config = rlvsim::load_config_file(config_path);
     const auto system = rlvsim::make_system(config);  // reads and checks the data files too
+    rlvsim::select_signals(*system, config.output_signals);  // /output/signals names
     std::cout << config_path << ": ok (" << config.name << ", " << system->size() << " states, "
               << rlvsim::to_string(config.solver.kind) << ")\n";
     return 0;
