@@ -159,9 +159,10 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
   if (!environment_.evaluate(f, angles)) return RhsStatus::kFatal;
   const Eigen::Matrix3d C_ned_from_eci = f.C_ned_from_ecef * f.C_ecef_from_eci;
   const double qbar = f.air.dynamic_pressure_Pa;
+  read_state_signals(y, s);
   if (what == Evaluation::kKinematics) {
     if (!ydot.empty()) throw std::logic_error("MissionSystem::evaluate: kKinematics gives no derivatives");
-    evaluate_kinematics(y, s);
+    mark_not_evaluated(s);
     return RhsStatus::kOk;
   }
 
@@ -174,8 +175,6 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
 
   // 4. Propulsion and loads, all from the state (achieved deflections are
   //    actuator states), so the control laws below see this instant's loads.
-  s.actuator_position_rad.assign(actuators_.size(), 0.0);
-  for (std::size_t k = 0; k < actuators_.size(); ++k) s.actuator_position_rad[k] = actuators_.position(k, y);
   const auto pos = [&](std::size_t k) { return s.actuator_position_rad[k]; };
   SurfaceCommands achieved;
   for (int k = 0; k < 4; ++k) achieved.fin_rad[k] = pos(fin_[k]);
@@ -206,7 +205,6 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
     s.motor = SolidMotorOutput{};
   }
 
-  s.speed_brake_flare_rad = MissionLoads::speed_brake_flare_rad(achieved);
   // Rates relative to the air, for the winged body's loads and its trim feedforward.
   std::optional<WingedBodyFlightLoads> winged_body_flight;  // after separation
   Eigen::Vector3d omega_air_body = Eigen::Vector3d::Zero();
@@ -242,7 +240,6 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
   // Signals the guidance, the derivatives and the events need (the
   // output-only ones are derived in signal_row(): derive_output_signals()).
   s.weight_N = f.mass_kg * f.a_grav_eci.norm();
-  s.heat_flux_W_m2 = heating_.heat_flux_W_m2(f.atmosphere.density_kg_m3, f.air.airspeed_m_s);
   s.load_factor = f.F_aero_body.norm() / (f.mass_kg * kStandardGravity);
   // 5. Guidance.
   if (stacked) {
@@ -315,11 +312,6 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
   }
   s.M_rcs_body = (on_pad || landed) ? Eigen::Vector3d::Zero() : s.allocation.rcs_torque_body_N_m;
   f.M_total_cm_body += s.M_rcs_body;
-
-  s.booster_r_eci = booster_position_eci_.vec<3>(y);
-  s.booster_v_eci = booster_velocity_eci_.vec<3>(y);
-  // The booster's altitude drives its drag and its impact event once it flies alone.
-  if (!stacked) output_signals_.locate_booster(s);
 
   if (ydot.empty()) return RhsStatus::kOk;
   std::fill(ydot.begin(), ydot.end(), 0.0);
@@ -531,10 +523,24 @@ std::vector<SignalSpec> MissionSystem::signal_specs() const {
   return specs;
 }
 
-void MissionSystem::evaluate_kinematics(std::span<const double> y, MissionSignals& s) const {
-  // What evaluate() computes of the kinematic signals after step 1, the same
-  // expressions; the rest of MissionSignals is NaN, so that a signal wrongly
-  // marked kinematic shows at once (tests/sim/mission_kinematic_signals_test.cpp).
+void MissionSystem::read_state_signals(std::span<const double> y, MissionSignals& s) const {
+  const FlightSignals& f = s.flight;
+  s.actuator_position_rad.assign(actuators_.size(), 0.0);
+  for (std::size_t k = 0; k < actuators_.size(); ++k) s.actuator_position_rad[k] = actuators_.position(k, y);
+  SurfaceCommands rudders;
+  rudders.rudder_left_rad = s.actuator_position_rad[rudder_left_];
+  rudders.rudder_right_rad = s.actuator_position_rad[rudder_right_];
+  s.speed_brake_flare_rad = MissionLoads::speed_brake_flare_rad(rudders);
+  s.heat_flux_W_m2 = heating_.heat_flux_W_m2(f.atmosphere.density_kg_m3, f.air.airspeed_m_s);
+  s.booster_r_eci = booster_position_eci_.vec<3>(y);
+  s.booster_v_eci = booster_velocity_eci_.vec<3>(y);
+  // The booster's altitude drives its drag and its impact event once it flies alone.
+  if (!stack_attached(mode_.phase)) output_signals_.locate_booster(s);
+}
+
+void MissionSystem::mark_not_evaluated(MissionSignals& s) const {
+  // The rest of MissionSignals is NaN, so that a signal wrongly marked
+  // kinematic shows at once (tests/sim/signal_selection_test.cpp).
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   FlightSignals& f = s.flight;
   f.F_aero_body.setConstant(kNaN);
@@ -551,16 +557,6 @@ void MissionSystem::evaluate_kinematics(std::span<const double> y, MissionSignal
   s.M_rcs_body.setConstant(kNaN);
   s.trim_moment_body_N_m.setConstant(kNaN);
   s.actuator_command_rad.assign(actuators_.size(), kNaN);
-  s.heat_flux_W_m2 = heating_.heat_flux_W_m2(f.atmosphere.density_kg_m3, f.air.airspeed_m_s);
-  s.actuator_position_rad.assign(actuators_.size(), 0.0);
-  for (std::size_t k = 0; k < actuators_.size(); ++k) s.actuator_position_rad[k] = actuators_.position(k, y);
-  SurfaceCommands achieved;
-  achieved.rudder_left_rad = s.actuator_position_rad[rudder_left_];
-  achieved.rudder_right_rad = s.actuator_position_rad[rudder_right_];
-  s.speed_brake_flare_rad = MissionLoads::speed_brake_flare_rad(achieved);
-  s.booster_r_eci = booster_position_eci_.vec<3>(y);
-  s.booster_v_eci = booster_velocity_eci_.vec<3>(y);
-  if (!stack_attached(mode_.phase)) output_signals_.locate_booster(s);
 }
 
 std::vector<bool> MissionSystem::kinematic_signals() const {

@@ -142,8 +142,12 @@ class MissionSystem : public RecordableSystem {
 
  private:
   void set_control_flags_from(const MissionSignals& s);
-  /// Evaluation::kKinematics after step 1 (evaluate()).
-  void evaluate_kinematics(std::span<const double> y, MissionSignals& s) const;
+  /// The signals read from the state after step 1, for every evaluation:
+  /// actuator positions, speed-brake flare, heat flux, the booster's state
+  /// (and its geodetic position once it flies alone).
+  void read_state_signals(std::span<const double> y, MissionSignals& s) const;
+  /// Evaluation::kKinematics: NaN in what the later steps would fill in.
+  void mark_not_evaluated(MissionSignals& s) const;
   /// The output row of the signals in s (signal_row(), kinematic_signal_row()).
   void fill_row_from(const MissionSignals& s, std::span<double> row) const;
   DescentGuidanceInputs descent_inputs(const MissionSignals& s) const;
