@@ -1,5 +1,7 @@
 #include "io/csv_table.h"
 
+#include "io/verified_cache.h"
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -8,8 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <map>
-#include <mutex>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -99,49 +99,15 @@ double parse_number(const std::string& field, const std::string& column, const s
 }
 
 /// The tables parsed so far, by file and columns, each with the bytes it was
-/// parsed from. A Monte Carlo campaign builds every run's models from the
-/// same data files: reading a file's bytes again is cheap, parsing them again
-/// was 8 % of a run (callgrind). A table is reused only when the file's bytes
-/// are exactly the ones it was parsed from, so the result is always what
-/// parsing the file now would give. Thread-safe (the campaign's workers
-/// build their models concurrently); at most kMaxBytes of files are kept.
-class ParsedCache {
- public:
-  std::optional<CsvTable> find(const std::string& key, const std::string& bytes) const {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    const auto it = entries_.find(key);
-    if (it == entries_.end() || it->second.bytes != bytes) return std::nullopt;
-    return it->second.table;
-  }
-  void store(const std::string& key, std::string bytes, const CsvTable& table) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (bytes.size() > kMaxBytes) return;
-    auto it = entries_.find(key);
-    if (it != entries_.end()) {
-      held_bytes_ -= it->second.bytes.size();
-      entries_.erase(it);
-    }
-    if (held_bytes_ + bytes.size() > kMaxBytes) {
-      entries_.clear();
-      held_bytes_ = 0;
-    }
-    held_bytes_ += bytes.size();
-    entries_.emplace(key, Entry{std::move(bytes), table});
-  }
-
- private:
-  static constexpr std::size_t kMaxBytes = 64u << 20;  ///< [bytes] of file content held
-  struct Entry {
-    std::string bytes;
-    CsvTable table;
-  };
-  mutable std::mutex mutex_;
-  std::map<std::string, Entry> entries_;
-  std::size_t held_bytes_ = 0;
-};
+/// parsed from (io/verified_cache.h). A Monte Carlo campaign builds every
+/// run's models from the same data files: reading a file's bytes again is
+/// cheap, parsing them again was 8 % of a run (callgrind). A table is reused
+/// only when the file's bytes are exactly the ones it was parsed from. At
+/// most 64 MB of file content are kept.
+using ParsedCache = VerifiedCache<std::string, CsvTable>;
 
 ParsedCache& parsed_cache() {
-  static ParsedCache cache;
+  static ParsedCache cache(std::size_t{64} << 20);
   return cache;
 }
 
@@ -177,7 +143,9 @@ CsvTable read(const std::string& path, const std::vector<std::string>* wanted) {
   }
   if (file.bad()) throw std::runtime_error(path + ": error while reading the file");
   const std::string key = path + '\n' + (wanted != nullptr ? join(*wanted) : std::string("*"));
-  if (std::optional<CsvTable> cached = parsed_cache().find(key, bytes)) return std::move(*cached);
+  if (std::optional<CsvTable> cached = parsed_cache().find(key, [&](const std::string& b) { return b == bytes; })) {
+    return std::move(*cached);
+  }
   std::istringstream in(bytes);
 
   CsvTable table;
@@ -254,7 +222,8 @@ CsvTable read(const std::string& path, const std::vector<std::string>* wanted) {
     throw std::runtime_error(at_line(path, table.header_line) +
                              "header but no data rows in the file");
   }
-  parsed_cache().store(key, std::move(bytes), table);
+  const std::size_t held = bytes.size();
+  parsed_cache().store(key, std::move(bytes), held, table);
   return table;
 }
 

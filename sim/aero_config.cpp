@@ -1,5 +1,7 @@
 #include "sim/aero_config.h"
 
+#include "io/verified_cache.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -8,7 +10,6 @@
 #include <functional>
 #include <limits>
 #include <map>
-#include <mutex>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -168,63 +169,23 @@ AscentAeroUncertainty ascent_uncertainty(const ConfigNode& n) {
 
 namespace {
 
-/// The long tables built so far, by file, columns and name, each with the
-/// columns (bit for bit) and line numbers it was built from. A Monte Carlo
-/// campaign parses every run's config again, and building the winged body's
-/// 30 grids from their long CSV columns (sorting, locating every row) was
-/// about a third of a run's config parsing (callgrind). A table is reused
-/// only when its input columns are bitwise those it was built from, so the
-/// result is always what building it now would give. Thread-safe; at most
-/// kMaxValues input values are kept.
-class LongTableCache {
- public:
-  using Columns = std::vector<const std::vector<double>*>;
-  std::optional<Table> find(const std::string& key, const Columns& columns, const std::vector<std::size_t>& lines) const {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    const auto it = entries_.find(key);
-    if (it == entries_.end() || it->second.lines != lines || it->second.columns.size() != columns.size()) {
-      return std::nullopt;
-    }
-    for (std::size_t c = 0; c < columns.size(); ++c) {
-      const std::vector<double>& a = it->second.columns[c];
-      const std::vector<double>& b = *columns[c];
-      if (a.size() != b.size() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) != 0) return std::nullopt;
-    }
-    return it->second.table;
-  }
-  void store(const std::string& key, const Columns& columns, const std::vector<std::size_t>& lines, const Table& table) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    std::size_t values = 0;
-    for (const auto* c : columns) values += c->size();
-    if (values > kMaxValues) return;
-    if (held_values_ + values > kMaxValues) {
-      entries_.clear();
-      held_values_ = 0;
-    }
-    Entry e{{}, lines, table};
-    for (const auto* c : columns) e.columns.push_back(*c);
-    if (const auto it = entries_.find(key); it != entries_.end()) {
-      for (const auto& c : it->second.columns) held_values_ -= c.size();
-      entries_.erase(it);
-    }
-    held_values_ += values;
-    entries_.emplace(key, std::move(e));
-  }
-
- private:
-  static constexpr std::size_t kMaxValues = std::size_t{8} << 20;  ///< [values] of input columns held (64 MB)
-  struct Entry {
-    std::vector<std::vector<double>> columns;
-    std::vector<std::size_t> lines;
-    Table table;
-  };
-  mutable std::mutex mutex_;
-  std::map<std::string, Entry> entries_;
-  std::size_t held_values_ = 0;
+/// The input of a long table: its columns (axes, then values) and line numbers.
+struct LongTableInput {
+  std::vector<std::vector<double>> columns;
+  std::vector<std::size_t> lines;
 };
 
+/// The long tables built so far, by file, columns and name, each with the
+/// columns it was built from (io/verified_cache.h). A Monte Carlo campaign
+/// parses every run's config again, and building the winged body's 30 grids
+/// from their long CSV columns (sorting, locating every row) was about a
+/// third of a run's config parsing (callgrind). A table is reused only when
+/// its input columns are bitwise those it was built from. At most 8 M input
+/// values (64 MB) are kept.
+using LongTableCache = VerifiedCache<LongTableInput, Table>;
+
 LongTableCache& long_table_cache() {
-  static LongTableCache cache;
+  static LongTableCache cache(std::size_t{8} << 20);
   return cache;
 }
 
@@ -239,16 +200,31 @@ Table table_from_long_csv(const CsvTable& csv, const std::vector<std::string>& a
   if (D < 1 || D > Table::kMaxDimensions) {
     throw std::invalid_argument(csv.source + ": a long table needs 1 to 4 axis columns, got " + std::to_string(D));
   }
-  LongTableCache::Columns columns;
+  std::vector<const std::vector<double>*> columns;
   std::string key = csv.source + '\n' + std::to_string(csv.header_line) + '\n' + name + '\n' + value_column;
   for (const std::string& c : axis_columns) {
     columns.push_back(&csv.column(c));
     key += '\n' + c;
   }
   columns.push_back(&csv.column(value_column));
-  if (std::optional<Table> cached = long_table_cache().find(key, columns, csv.line_numbers)) return std::move(*cached);
+  const auto same_input = [&](const LongTableInput& in) {
+    if (in.lines != csv.line_numbers || in.columns.size() != columns.size()) return false;
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const std::vector<double>& a = in.columns[c];
+      const std::vector<double>& b = *columns[c];
+      if (a.size() != b.size() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) != 0) return false;
+    }
+    return true;
+  };
+  if (std::optional<Table> cached = long_table_cache().find(key, same_input)) return std::move(*cached);
   Table table = build_table_from_long_csv(csv, axis_columns, value_column, name);
-  long_table_cache().store(key, columns, csv.line_numbers, table);
+  LongTableInput input{{}, csv.line_numbers};
+  std::size_t values = 0;
+  for (const auto* c : columns) {
+    input.columns.push_back(*c);
+    values += c->size();
+  }
+  long_table_cache().store(key, std::move(input), values, table);
   return table;
 }
 
