@@ -36,12 +36,20 @@ DatasetHandle create_extendible_dataset(hid_t parent, const std::string& name, h
   // Numbers: no fill of new chunks (every row is written before the extent
   // covers it; the fill was a memset of every chunk, 4 % of a 100 Hz job).
   if (H5Tis_variable_str(type) <= 0 && H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_NEVER) < 0) return DatasetHandle();
-  return DatasetHandle(H5Dcreate2(parent, name.c_str(), type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT));
+  // The chunk cache holds the partial last chunk between writes and nothing
+  // else: every other chunk is written once, whole. HDF5's default, 1 MiB per
+  // dataset, kept copies of written chunks, so the output thread's heap grew
+  // to about 100 MB at 100 Hz (9,400 heap growths and 28,000 page faults).
+  PropertyListHandle dapl(H5Pcreate(H5P_DATASET_ACCESS));
+  const std::size_t chunk_bytes = chunk_rows * std::max<std::size_t>(columns, 1) * H5Tget_size(type);
+  if (!dapl.valid() || H5Pset_chunk_cache(dapl.get(), 1, 2 * chunk_bytes, 1.0) < 0) return DatasetHandle();
+  return DatasetHandle(H5Dcreate2(parent, name.c_str(), type, space.get(), H5P_DEFAULT, dcpl.get(), dapl.get()));
 }
 
 // Grows a dataset's first dimension to new_rows and writes `data` (row-major,
 // rows first_row .. new_rows-1, all columns). Returns false on any failure.
-bool extend_and_write(hid_t dataset, hid_t mem_type, std::size_t first_row, std::size_t new_rows, const void* data) {
+bool extend_and_write(hid_t dataset, hid_t mem_type, std::size_t first_row, std::size_t new_rows, const void* data,
+                      hid_t transfer = H5P_DEFAULT) {
   DataspaceHandle old_space(H5Dget_space(dataset));
   if (!old_space.valid()) return false;
   std::array<hsize_t, 2> dims{};
@@ -65,7 +73,7 @@ bool extend_and_write(hid_t dataset, hid_t mem_type, std::size_t first_row, std:
   // instructions per value, callgrind).
   DataspaceHandle mem_space(H5Screate_simple(rank, count.data(), nullptr));
   if (!mem_space.valid()) return false;
-  return H5Dwrite(dataset, mem_type, mem_space.get(), file_space.get(), H5P_DEFAULT, data) >= 0;
+  return H5Dwrite(dataset, mem_type, mem_space.get(), file_space.get(), transfer, data) >= 0;
 }
 
 void validate_signals(const std::string& path, const std::vector<SignalSpec>& signals, std::size_t block_rows) {
@@ -104,7 +112,10 @@ void check_parent_folder(const std::string& path) {
 }  // namespace
 
 TrajectoryWriter::TrajectoryWriter(const std::string& path, std::vector<SignalSpec> signals, std::size_t block_rows)
-    : path_(path), signals_(std::move(signals)), block_rows_(block_rows) {
+    : path_(path),
+      signals_(std::move(signals)),
+      block_rows_(block_rows),
+      chunk_rows_(block_rows % kDefaultChunkRows == 0 ? kDefaultChunkRows : block_rows) {
   validate_signals(path_, signals_, block_rows_);
   for (const SignalSpec& signal : signals_) {
     column_offsets_.push_back(row_width_);
@@ -139,6 +150,14 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, std::vector<SignalSp
                              hdf5_lock_hint(reason));
   }
   write_string_attribute(file_.get(), "/", kFormatAttribute, kFormatValue);
+  // Writing a string converts it through HDF5's type-conversion and background
+  // buffers, 1 MiB each by default and allocated zeroed for every write: two
+  // fresh megabytes (memset and page faults) per event. One event name needs
+  // 16 bytes.
+  event_transfer_ = PropertyListHandle(H5Pcreate(H5P_DATASET_XFER));
+  if (!event_transfer_.valid() || H5Pset_buffer(event_transfer_.get(), kEventTransferBufferBytes, nullptr, nullptr) < 0) {
+    fail("create the transfer properties of", "/events/name");
+  }
 
   // Track link creation order so that readers list signals in declaration order.
   PropertyListHandle gcpl(H5Pcreate(H5P_GROUP_CREATE));
@@ -151,7 +170,7 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, std::vector<SignalSp
   for (const SignalSpec& signal : signals_) {
     const std::string object = "/trajectory/" + signal.name;
     DatasetHandle dataset = create_extendible_dataset(trajectory_group_.get(), signal.name, H5T_IEEE_F64LE,
-                                                      signal.columns, signal.columns > 1, block_rows_);
+                                                      signal.columns, signal.columns > 1, chunk_rows_);
     if (!dataset.valid()) fail("create dataset", object);
     write_string_attribute(dataset.get(), object, "units", signal.units);
     if (!signal.description.empty()) write_string_attribute(dataset.get(), object, "description", signal.description);
@@ -285,7 +304,8 @@ void TrajectoryWriter::append_event(const std::string& name, double t, std::span
   const std::size_t n = events_written_;
   DatatypeHandle string_type = make_vlen_string_type();
   const char* name_data = name.c_str();
-  if (!string_type.valid() || !extend_and_write(event_name_dataset_.get(), string_type.get(), n, n + 1, &name_data)) {
+  if (!string_type.valid() ||
+      !extend_and_write(event_name_dataset_.get(), string_type.get(), n, n + 1, &name_data, event_transfer_.get())) {
     fail("append event '" + name + "' to dataset", "/events/name");
   }
   if (!extend_and_write(event_time_dataset_.get(), H5T_NATIVE_DOUBLE, n, n + 1, &t)) {

@@ -10,7 +10,7 @@
 //   /trajectory/<signal>   float64, shape (N) for a 1-column signal, (N, columns)
 //                          otherwise; attribute "units" (string) and
 //                          "description" (string, only when given). Chunked
-//                          with chunk = (block_rows[, columns]), extendible
+//                          with chunk = (chunk_rows[, columns]), extendible
 //                          along rows (max dims H5S_UNLIMITED), no filter (no
 //                          compression). Datasets are listed in declaration
 //                          order (link creation order is tracked and indexed).
@@ -20,9 +20,12 @@
 //                          (n_state strings) and, when given, "state_units".
 //   An empty events table (M = 0) is valid: the three datasets always exist.
 //
-// Buffering: rows are kept in memory and written in blocks that end on chunk
-// boundaries (row counts that are multiples of block_rows), so every full chunk
-// is written once, whole. flush() and close() also write the partial block.
+// Buffering: rows are kept in memory and written in blocks that end on block
+// boundaries (row counts that are multiples of block_rows), each block a whole
+// number of chunks, so every full chunk is written once, whole. flush() and
+// close() also write the partial block; HDF5 writes a partially filled chunk
+// whole, and again when it fills, so chunks (1024 rows by default) are shorter
+// than blocks (8192): a flush rewrites at most one short chunk per dataset.
 // Every full block is flushed (H5Fflush) as soon as it is written.
 //
 // Crash robustness: flush() writes the buffered rows and calls H5Fflush, after
@@ -90,19 +93,28 @@ class TrajectoryWriter {
   static constexpr const char* kFormatValue = "rlvsim trajectory v1";
   /// [rows] chunk length of the events datasets (events are few).
   static constexpr std::size_t kEventChunkRows = 64;
+  /// [bytes] HDF5 type-conversion buffer for writing one event name.
+  static constexpr std::size_t kEventTransferBufferBytes = 4096;
   /// [bytes] room kept free beyond the next block: chunk index, events, attributes.
   static constexpr double kRoomMarginBytes = 1024.0 * 1024.0;
-  /// [rows] default chunk length and write block. HDF5's per-dataset work
-  /// (set extent, select, write, flush) is paid once per block and dataset:
-  /// at 1024 rows it was 1.3 G instructions of a 100 Hz mission (106,000 rows,
-  /// 120 datasets; callgrind), at 8192 rows one eighth of that. A block of the
-  /// WBRV mission's 123-value rows is 8 MB of buffer.
+  /// [rows] default write block. HDF5's per-dataset work (set extent, select,
+  /// write, flush) is paid once per block and dataset: at 1024 rows it was 1.3 G
+  /// instructions of a 100 Hz mission (106,000 rows, 120 datasets; callgrind),
+  /// at 8192 rows one eighth of that. A block of the WBRV mission's 123-value
+  /// rows is 8 MB of buffer.
   static constexpr std::size_t kDefaultBlockRows = 8192;
+  /// [rows] default chunk length, used when it divides block_rows (otherwise
+  /// the chunk is the block). Every flush between blocks (one per event and per
+  /// second) writes each dataset's partial last chunk whole: with 8192-row
+  /// chunks the mission's 36 event flushes wrote 8 MB each (strace: 235 MB
+  /// written for a 70 MB file at 100 Hz, 8 MB files at 1 Hz).
+  static constexpr std::size_t kDefaultChunkRows = 1024;
 
   /// Creates (truncates) the file at path with every dataset empty, and flushes
   /// it. Throws std::runtime_error with the path and the reason (missing folder,
   /// permission denied...) if it cannot; std::invalid_argument for bad signals
-  /// or block_rows == 0. block_rows [rows] is the chunk length and write block.
+  /// or block_rows == 0. block_rows [rows] is the write block; the chunk length
+  /// is kDefaultChunkRows when that divides block_rows, block_rows otherwise.
   TrajectoryWriter(const std::string& path, std::vector<SignalSpec> signals, std::size_t block_rows = kDefaultBlockRows);
   /// Flushes and closes; never throws (a failure is reported on stderr: call
   /// close() first to get it as an exception).
@@ -145,6 +157,8 @@ class TrajectoryWriter {
   /// further call other than the destructor, rows_written() and path() throws.
   void close();
 
+  /// [rows] chunk length of the trajectory datasets.
+  std::size_t chunk_rows() const { return chunk_rows_; }
   /// [rows] rows appended so far (buffered rows included: all are in the file after flush()).
   std::size_t rows_written() const { return rows_on_disk_ + buffered_rows_; }
   /// Path of the file, as given.
@@ -168,7 +182,8 @@ class TrajectoryWriter {
   std::vector<SignalSpec> signals_;
   std::vector<std::size_t> column_offsets_;  ///< [-] first column of each signal in a row
   std::size_t row_width_ = 0;                ///< [-] sum of columns
-  std::size_t block_rows_ = 0;               ///< [rows] chunk length and write block
+  std::size_t block_rows_ = 0;               ///< [rows] write block, a multiple of chunk_rows_
+  std::size_t chunk_rows_ = 0;               ///< [rows] chunk length of the trajectory datasets
 
   FileHandle file_;  // declared first: closed last
   GroupHandle trajectory_group_;
@@ -177,6 +192,7 @@ class TrajectoryWriter {
   DatasetHandle event_name_dataset_;
   DatasetHandle event_time_dataset_;
   DatasetHandle event_state_dataset_;
+  PropertyListHandle event_transfer_;  ///< dataset transfer properties with a small conversion buffer
 
   std::vector<double> buffer_;   ///< row-major, block_rows x row_width
   std::vector<double> scratch_;  ///< one signal's columns of the buffered rows

@@ -195,6 +195,39 @@ TEST_CASE("every trajectory dataset is chunked by block_rows rows, extendible wi
   }
 }
 
+TEST_CASE("chunks are kDefaultChunkRows long when that divides the block, and a short file holds one chunk") {
+  // The chunk length bounds what each flush between blocks rewrites (the
+  // partial last chunk, whole) and what a short run allocates per dataset.
+  const ScratchFolder folder("short_chunks");
+  const std::string path = folder.file("run.h5");
+  constexpr std::size_t kRowsShort = 10;
+  {
+    TrajectoryWriter writer(path, test_signals());  // default block: 8192 rows
+    CHECK(writer.chunk_rows() == TrajectoryWriter::kDefaultChunkRows);
+    write_rows(writer, 0, kRowsShort);
+    writer.flush();
+    write_rows(writer, kRowsShort, kRowsShort);
+  }
+  const rlvsim::FileHandle file = raw_open(path);
+  for (const SignalSpec& signal : test_signals()) {
+    INFO("signal ", signal.name);
+    const std::string name = "/trajectory/" + signal.name;
+    rlvsim::DatasetHandle dataset(H5Dopen2(file.get(), name.c_str(), H5P_DEFAULT));
+    REQUIRE(dataset.valid());
+    rlvsim::PropertyListHandle dcpl(H5Dget_create_plist(dataset.get()));
+    std::array<hsize_t, 2> chunk{};
+    REQUIRE(H5Pget_chunk(dcpl.get(), 2, chunk.data()) >= 1);
+    CHECK(chunk[0] == TrajectoryWriter::kDefaultChunkRows);
+    // 20 rows in one allocated chunk of 1024 rows x columns x 8 bytes.
+    CHECK(H5Dget_storage_size(dataset.get()) == TrajectoryWriter::kDefaultChunkRows * signal.columns * 8);
+  }
+  const TrajectoryReader reader(path);
+  check_sample_rows(reader, 2 * kRowsShort);
+  // A block that 1024 does not divide is its own chunk.
+  TrajectoryWriter odd(folder.file("odd.h5"), test_signals(), 1000);
+  CHECK(odd.chunk_rows() == 1000);
+}
+
 TEST_CASE("rows flushed in the middle of a block are kept, and later rows continue after them") {
   const ScratchFolder folder("partial");
   const std::string path = folder.file("run.h5");
