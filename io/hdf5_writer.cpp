@@ -36,13 +36,15 @@ DatasetHandle create_extendible_dataset(hid_t parent, const std::string& name, h
   // Numbers: no fill of new chunks (every row is written before the extent
   // covers it; the fill was a memset of every chunk, 4 % of a 100 Hz job).
   if (H5Tis_variable_str(type) <= 0 && H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_NEVER) < 0) return DatasetHandle();
-  // The chunk cache holds the partial last chunk between writes and nothing
-  // else: every other chunk is written once, whole. HDF5's default, 1 MiB per
-  // dataset, kept copies of written chunks, so the output thread's heap grew
-  // to about 100 MB at 100 Hz (9,400 heap growths and 28,000 page faults).
+  // No chunk cache: HDF5 then writes each selection straight from the
+  // caller's buffer into the chunk's place in the file (for a chunk larger than
+  // the cache, unfiltered and without fill, HDF5 1.10 bypasses the cache), and
+  // a flush between blocks writes only the new rows. HDF5's default cache, 1
+  // MiB per dataset, kept copies of written chunks: the output thread's heap
+  // grew to about 100 MB at 100 Hz (9,400 heap growths, 28,000 page faults),
+  // and each copy was zeroed and copied first.
   PropertyListHandle dapl(H5Pcreate(H5P_DATASET_ACCESS));
-  const std::size_t chunk_bytes = chunk_rows * std::max<std::size_t>(columns, 1) * H5Tget_size(type);
-  if (!dapl.valid() || H5Pset_chunk_cache(dapl.get(), 1, 2 * chunk_bytes, 1.0) < 0) return DatasetHandle();
+  if (!dapl.valid() || H5Pset_chunk_cache(dapl.get(), 1, 0, 1.0) < 0) return DatasetHandle();
   return DatasetHandle(H5Dcreate2(parent, name.c_str(), type, space.get(), H5P_DEFAULT, dcpl.get(), dapl.get()));
 }
 
@@ -120,6 +122,12 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, std::vector<SignalSp
   for (const SignalSpec& signal : signals_) {
     column_offsets_.push_back(row_width_);
     row_width_ += signal.columns;
+  }
+  for (std::size_t s = 0; s < signals_.size(); ++s) {
+    for (std::size_t c = 0; c < signals_[s].columns; ++c) {
+      value_block_start_.push_back(block_rows_ * column_offsets_[s] + c);
+      value_row_stride_.push_back(signals_[s].columns);
+    }
   }
   buffer_.resize(block_rows_ * row_width_);
   silence_hdf5_error_printing();
@@ -206,7 +214,15 @@ void TrajectoryWriter::append_row(std::span<const double> row) {
     throw std::invalid_argument("TrajectoryWriter: row of " + std::to_string(row.size()) + " values given for file '" +
                                 path_ + "', expected " + std::to_string(row_width_) + " (sum of signal columns)");
   }
-  std::copy(row.begin(), row.end(), buffer_.begin() + static_cast<std::ptrdiff_t>(buffered_rows_ * row_width_));
+  // Each value goes straight to its signal's block (rows x columns, as the
+  // dataset stores them), through a flat map from row position to block
+  // place: write_block hands the blocks to HDF5 as they are. A row-major
+  // buffer transposed per signal at write time, or a loop over signals here,
+  // cost about 2,400 instructions a row (callgrind, 100 Hz kinematic rows).
+  double* const buffer = buffer_.data();
+  for (std::size_t v = 0; v < row_width_; ++v) {
+    buffer[value_block_start_[v] + buffered_rows_ * value_row_stride_[v]] = row[v];
+  }
   ++buffered_rows_;
   // Blocks end on chunk boundaries, also after a flush() wrote a partial block.
   // A full block is flushed at once, so that the file on disk never holds a
@@ -246,13 +262,8 @@ void TrajectoryWriter::write_block() {
   silence_hdf5_error_printing();
   const std::size_t new_rows = rows_on_disk_ + buffered_rows_;
   for (std::size_t s = 0; s < signals_.size(); ++s) {
-    const std::size_t columns = signals_[s].columns;
-    scratch_.resize(buffered_rows_ * columns);
-    for (std::size_t r = 0; r < buffered_rows_; ++r) {
-      const double* source = buffer_.data() + r * row_width_ + column_offsets_[s];
-      std::copy(source, source + columns, scratch_.begin() + static_cast<std::ptrdiff_t>(r * columns));
-    }
-    if (!extend_and_write(signal_datasets_[s].get(), H5T_NATIVE_DOUBLE, rows_on_disk_, new_rows, scratch_.data())) {
+    const double* block = buffer_.data() + block_rows_ * column_offsets_[s];
+    if (!extend_and_write(signal_datasets_[s].get(), H5T_NATIVE_DOUBLE, rows_on_disk_, new_rows, block)) {
       fail("write rows " + std::to_string(rows_on_disk_) + ".." + std::to_string(new_rows - 1) + " of dataset",
            "/trajectory/" + signals_[s].name);
     }

@@ -194,8 +194,11 @@ class TrajectoryWriter {
   DatasetHandle event_state_dataset_;
   PropertyListHandle event_transfer_;  ///< dataset transfer properties with a small conversion buffer
 
-  std::vector<double> buffer_;   ///< row-major, block_rows x row_width
-  std::vector<double> scratch_;  ///< one signal's columns of the buffered rows
+  /// One block per signal, in declaration order: signal s's rows are the
+  /// block_rows x columns values from block_rows * column_offsets_[s] on.
+  std::vector<double> buffer_;
+  std::vector<std::size_t> value_block_start_;  ///< [-] buffer index of row 0 of each row value
+  std::vector<std::size_t> value_row_stride_;   ///< [-] buffer distance between rows of each row value
   std::size_t buffered_rows_ = 0;
   std::size_t rows_on_disk_ = 0;
   std::vector<std::string> event_state_names_;
