@@ -23,7 +23,12 @@
 // in the mode the integrator was in at its time; the rows and events reach
 // the file in the order they came. Results are the same numbers either way.
 // The queue holds at most kQueueBatches batches of kBatchRows rows: a
-// producer that gets ahead waits. Without a snapshot (the NESC and point-mass
+// producer that gets ahead waits. The integration runs ahead of the rows in
+// the glide (steps of up to 0.5 s, 50 rows at 100 Hz) and behind them in the
+// boost (steps of 3 ms): a queue of 16 batches (41 s of flight at 100 Hz)
+// blocked the integration 146 times, 0.08 s of a 0.52 s mission, while the
+// output thread sat idle for 0.10 s in the boost. 512 batches (1,310 s at 100
+// Hz, 63 MB of 60-value states at most) hold the glide's backlog. Without a snapshot (the NESC and point-mass
 // systems) the rows are evaluated and written on the calling thread.
 // finish() must be called after the integration (it writes what is queued
 // and joins the thread) before the writer is used again; the destructor does
@@ -71,7 +76,7 @@ class OutputError : public std::runtime_error {
 class TrajectoryRecorder : public OutputSink {
  public:
   static constexpr std::size_t kBatchRows = 256;    ///< [rows] handed to the output thread at once
-  static constexpr std::size_t kQueueBatches = 16;  ///< [batches] queued at most
+  static constexpr std::size_t kQueueBatches = 512;  ///< [batches] queued at most (file comment)
 
   /// flush_interval_s [s] of wall-clock time; threaded = false evaluates and
   /// writes every row on the calling thread (file comment).
