@@ -12,23 +12,29 @@ GroundRange ground_range(double lat0, double lon0, double azimuth, double lat, d
   return GroundTrack(lat0, lon0, azimuth, R).range(lat, lon);
 }
 
-GroundTrack::GroundTrack(double lat0, double lon0, double azimuth, double R)
-    : lat0_(lat0), lon0_(lon0), azimuth_(azimuth), radius_m_(R), sin_lat0_(std::sin(lat0)), cos_lat0_(std::cos(lat0)) {}
+GroundTrack::GroundTrack(double lat0, double lon0, double azimuth, double R) : lon0_(lon0), radius_m_(R) {
+  // Unit vectors in the Earth frame turned by -lon0 about the pole (the
+  // launch meridian in the x-z plane): L the launch point, T the launch
+  // azimuth's direction there (cos A north + sin A east), right = T x L.
+  const double sin_lat0 = std::sin(lat0), cos_lat0 = std::cos(lat0);
+  const Eigen::Vector3d north(-sin_lat0, 0.0, cos_lat0);
+  const Eigen::Vector3d east(0.0, 1.0, 0.0);
+  launch_ = Eigen::Vector3d(cos_lat0, 0.0, sin_lat0);
+  along_ = std::cos(azimuth) * north + std::sin(azimuth) * east;
+  right_ = along_.cross(launch_);
+}
 
 GroundRange GroundTrack::range(double lat, double lon) const {
-  const double dlon = lon - lon0_;
-  // Each sine and cosine once (the values of the formulas as written with
-  // repeated calls: the same functions of the same arguments).
+  // The right spherical triangle of the file comment in vectors: with P the
+  // sub-vehicle point, cos d = P.L, sin d cos(b - A) = P.T, sin d sin(b - A) =
+  // P.right. Two sine-cosine pairs, an atan2 and an asin against the
+  // haversine and bearing's eleven calls: 1,040 -> about 400 instructions a
+  // call, two calls an output row (callgrind).
   const double sin_lat = std::sin(lat), cos_lat = std::cos(lat);
-  const double sin_dlon = std::sin(dlon), cos_dlon = std::cos(dlon);
-  // Central angle (haversine, accurate for small distances) and initial bearing.
-  const double a = std::pow(std::sin(0.5 * (lat - lat0_)), 2) + cos_lat0_ * cos_lat * std::pow(std::sin(0.5 * dlon), 2);
-  const double d = 2.0 * std::atan2(std::sqrt(a), std::sqrt(std::max(0.0, 1.0 - a)));
-  const double bearing = std::atan2(sin_dlon * cos_lat, cos_lat0_ * sin_lat - sin_lat0_ * cos_lat * cos_dlon);
-  const double sin_d = std::sin(d);
-  const double x = std::asin(std::clamp(sin_d * std::sin(bearing - azimuth_), -1.0, 1.0));
-  // Right spherical triangle: cos d = cos s cos x; sign of s from cos(bearing - azimuth).
-  const double s = std::atan2(sin_d * std::cos(bearing - azimuth_), std::cos(d));
+  const double dlon = lon - lon0_;
+  const Eigen::Vector3d P(cos_lat * std::cos(dlon), cos_lat * std::sin(dlon), sin_lat);
+  const double x = std::asin(std::clamp(P.dot(right_), -1.0, 1.0));
+  const double s = std::atan2(P.dot(along_), P.dot(launch_));
   return {radius_m_ * s, radius_m_ * x};
 }
 

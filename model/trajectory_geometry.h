@@ -27,17 +27,18 @@ struct GroundRange {
 GroundRange ground_range(double launch_latitude_rad, double launch_longitude_rad, double launch_azimuth_rad,
                          double latitude_rad, double longitude_rad, double radius_m);
 
-/// ground_range() from one launch point and azimuth, whose sine and cosine are
-/// taken once here instead of at every call (the output takes two ranges a
-/// row); range() is ground_range() bit for bit.
+/// ground_range() from one launch point and azimuth: the same triangle in
+/// unit vectors, prepared once (the output takes two ranges a row). The
+/// values are those of the formulas above up to round-off (R times a few
+/// ulp, tests/model/trajectory_geometry_test.cpp).
 class GroundTrack {
  public:
   GroundTrack(double launch_latitude_rad, double launch_longitude_rad, double launch_azimuth_rad, double radius_m);
   GroundRange range(double latitude_rad, double longitude_rad) const;
 
  private:
-  double lat0_, lon0_, azimuth_, radius_m_;
-  double sin_lat0_, cos_lat0_;
+  double lon0_, radius_m_;
+  Eigen::Vector3d launch_, along_, right_;  ///< [-] unit vectors, launch meridian in the x-z plane
 };
 
 /// [rad] flight-path angle of an Earth-relative NED velocity (0 if at rest).

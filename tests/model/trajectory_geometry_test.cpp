@@ -67,7 +67,7 @@ GroundRange ground_range_as_written(double lat0, double lon0, double azimuth, do
 }
 }  // namespace
 
-TEST_CASE("a ground track gives the ranges of the formulas with a call at each use, bit for bit") {
+TEST_CASE("a ground track gives the ranges of the haversine and bearing formulas, to round-off") {
   // The WBRV launch point (config/wbrv/mission.json: 13.7 deg N, 80.2 deg E,
   // azimuth 135 deg) and a grid of points around it out to 20 deg, beyond the
   // mission's ~650 km, in every direction and across the antimeridian side.
@@ -78,12 +78,15 @@ TEST_CASE("a ground track gives the ranges of the formulas with a call at each u
     for (double dlon = -20.0; dlon <= 20.0; dlon += 0.9) {
       const double lat = lat0 + dlat * kDeg, lon = lon0 + dlon * kDeg;
       const GroundRange expected = ground_range_as_written(lat0, lon0, azimuth, lat, lon, kR);
+      // The vector form's values are the formulas' up to round-off: R times
+      // a few ulp of the unit-vector products, 6.4e6 m x 1e-15 ~ 1e-8 m.
+      constexpr double kRoundOff_m = 1e-8;  // the largest seen here: 2e-9 m
       const GroundRange g = track.range(lat, lon);
-      CHECK(g.downrange_m == expected.downrange_m);
-      CHECK(g.crossrange_m == expected.crossrange_m);
+      CHECK(std::abs(g.downrange_m - expected.downrange_m) < kRoundOff_m);
+      CHECK(std::abs(g.crossrange_m - expected.crossrange_m) < kRoundOff_m);
       const GroundRange f = ground_range(lat0, lon0, azimuth, lat, lon, kR);
-      CHECK(f.downrange_m == expected.downrange_m);
-      CHECK(f.crossrange_m == expected.crossrange_m);
+      CHECK(f.downrange_m == g.downrange_m);
+      CHECK(f.crossrange_m == g.crossrange_m);
       ++compared;
     }
   }
