@@ -292,18 +292,21 @@ US1976Atmosphere::US1976Atmosphere(US1976AtmosphereConfig config) : config_(conf
   if (std::abs(end) > 3.0 * std::abs(last)) end = 3.0 * last;
   ratio_slope_per_m_[kRatioNodes - 1] = end;
 
-  // The tables above 86 km depend on the standard's constants alone (not on
-  // the config): built once per process (a Monte Carlo campaign constructs an
-  // atmosphere per run; building them was 100 M instructions a time) and
-  // copied into every instance. Thread-safe static initialisation.
-  static const std::vector<UpperInterval> shared_upper = [this] {
-    build_upper_tables();
-    return upper_;
-  }();
-  upper_ = shared_upper;
 }
 
-void US1976Atmosphere::build_upper_tables() {
+const std::vector<US1976Atmosphere::UpperInterval>& US1976Atmosphere::upper_tables() const {
+  // The tables above 86 km depend on the standard's constants alone (not on
+  // the config), so they are built once per process, and only when an
+  // altitude above 86 km is first asked for: building them is 100 M
+  // instructions, 3 % of a whole WBRV mission run (callgrind), which never
+  // climbs above 70 km. Thread-safe static initialisation; from then on the
+  // tables never change, so every evaluation is a function of its arguments.
+  static const std::vector<UpperInterval> tables = build_upper_tables();
+  return tables;
+}
+
+std::vector<US1976Atmosphere::UpperInterval> US1976Atmosphere::build_upper_tables() const {
+  std::vector<UpperInterval> upper;
   double t11_K, unused;
   upper_temperature(kZHydrogenTop, t11_K, unused);
 
@@ -397,25 +400,26 @@ void US1976Atmosphere::build_upper_tables() {
                       std::log(sum_nm / kAvogadro), sum_dnm / sum_nm};
   };
 
-  upper_.resize(kUpperIntervals);
+  upper.resize(kUpperIntervals);
   for (int k = 0; k < kUpperIntervals; ++k) {
     const double branch = kZ7 + (k + 0.5) * kNodeStep_m;
     const NodeValues lo = node_values(k, branch);
     const NodeValues hi = node_values(k + 1, branch);
-    upper_[k] = UpperInterval{lo.ln_p,   hi.ln_p,   lo.dln_p,   hi.dln_p,
+    upper[k] = UpperInterval{lo.ln_p,   hi.ln_p,   lo.dln_p,   hi.dln_p,
                               lo.ln_rho, hi.ln_rho, lo.dln_rho, hi.dln_rho};
   }
 
   // Scale p and rho above 86 km so the two regions meet exactly at 86 km.
   const AtmosphereState at86 = lower_at(kZ7);
-  const double dln_p = std::log(at86.pressure_Pa) - upper_[0].ln_p0;
-  const double dln_rho = std::log(at86.density_kg_m3) - upper_[0].ln_rho0;
-  for (UpperInterval& u : upper_) {
+  const double dln_p = std::log(at86.pressure_Pa) - upper[0].ln_p0;
+  const double dln_rho = std::log(at86.density_kg_m3) - upper[0].ln_rho0;
+  for (UpperInterval& u : upper) {
     u.ln_p0 += dln_p;
     u.ln_p1 += dln_p;
     u.ln_rho0 += dln_rho;
     u.ln_rho1 += dln_rho;
   }
+  return upper;
 }
 
 AtmosphereState US1976Atmosphere::lower_at(double z_m) const {
@@ -458,7 +462,7 @@ AtmosphereState US1976Atmosphere::upper_at(double z_m) const {
   const double h10 = (t3 - 2.0 * t2 + t) * kNodeStep_m;
   const double h01 = -2.0 * t3 + 3.0 * t2;
   const double h11 = (t3 - t2) * kNodeStep_m;
-  const UpperInterval& u = upper_[k];
+  const UpperInterval& u = upper_tables()[static_cast<std::size_t>(k)];
   AtmosphereState s;
   s.pressure_Pa = std::exp(h00 * u.ln_p0 + h10 * u.dln_p0 + h01 * u.ln_p1 + h11 * u.dln_p1);
   s.density_kg_m3 = std::exp(h00 * u.ln_rho0 + h10 * u.dln_rho0 + h01 * u.ln_rho1 + h11 * u.dln_rho1);

@@ -107,7 +107,8 @@ class US1976Atmosphere final : public Atmosphere {
   static constexpr double kMaxAltitude_m = 1000000.0;  ///< [m] upper edge of the domain
   static constexpr double kEarthRadius_m = 6356766.0;  ///< [m] r0 of H(Z) (report Table 2)
 
-  /// Precomputes the layer base values and the 86-1000 km tables (a few ms).
+  /// Precomputes the layer base values; the 86-1000 km tables (25 ms) are
+  /// built once per process, at the first altitude above 86 km.
   explicit US1976Atmosphere(US1976AtmosphereConfig config = {});
 
   /// Ambient state at geometric altitude [m]; see the file comment.
@@ -124,7 +125,10 @@ class US1976Atmosphere final : public Atmosphere {
 
   AtmosphereState lower_at(double z_m) const;
   AtmosphereState upper_at(double z_m) const;
-  void build_upper_tables();
+  struct UpperInterval;
+  /// The intervals from 86 km to 1000 km, built on the first call (file .cpp).
+  const std::vector<UpperInterval>& upper_tables() const;
+  std::vector<UpperInterval> build_upper_tables() const;
 
   US1976AtmosphereConfig config_;
   std::array<double, kLowerLayers> base_temperature_K_{};  ///< [K] T_M at H_b
@@ -139,7 +143,6 @@ class US1976Atmosphere final : public Atmosphere {
     double ln_rho0, ln_rho1;    ///< [-] ln(rho / 1 kg m^-3) at the ends
     double dln_rho0, dln_rho1;  ///< [1/m] d ln rho / dZ at the ends, one-sided
   };
-  std::vector<UpperInterval> upper_;  ///< intervals from 86 km to 1000 km
 };
 
 }  // namespace rlvsim
