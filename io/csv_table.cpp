@@ -7,12 +7,14 @@
 #include <charconv>
 #include <cstdint>
 #include <cmath>
+#include <cstring>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
+#include <string_view>
 #include <system_error>
 
 namespace rlvsim {
@@ -34,68 +36,123 @@ std::string join(const std::vector<std::string>& words) {
   return out;
 }
 
-std::string trim(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t");
-  if (first == std::string::npos) return "";
-  const auto last = text.find_last_not_of(" \t");
-  return text.substr(first, last - first + 1);
+bool is_blank(char c) { return c == ' ' || c == '\t'; }
+
+/// The text without leading and trailing spaces and tabs; a view, no copy.
+std::string_view trim(std::string_view text) {
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  while (begin != end && is_blank(*begin)) ++begin;
+  while (end != begin && is_blank(end[-1])) --end;
+  return std::string_view(begin, static_cast<std::size_t>(end - begin));
 }
 
-bool is_blank_or_comment(const std::string& line) {
-  const auto first = line.find_first_not_of(" \t");
-  return first == std::string::npos || line[first] == '#';
+bool is_blank_or_comment(std::string_view line) {
+  for (const char c : line) {
+    if (!is_blank(c)) return c == '#';
+  }
+  return true;
 }
 
-/// Splits one line into trimmed fields; double quotes protect commas.
-std::vector<std::string> split_fields(const std::string& line, const std::string& source,
-                                      std::size_t line_number) {
-  std::vector<std::string> fields;
-  std::string field;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        field += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        field += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      fields.push_back(trim(field));
-      field.clear();
-    } else {
-      field += c;
+/// Splits one line into trimmed fields; double quotes protect commas, "" in
+/// quotes is one quote, and quotes may open anywhere in a field. A field
+/// without a quote is a view into the line; a field with one is unescaped
+/// into a string of `unquoted` (a deque: its strings stay where they are, so
+/// the views into them stay valid while later fields are added).
+void split_fields(std::string_view line, const std::string& source, std::size_t line_number,
+                  std::vector<std::string_view>& fields, std::deque<std::string>& unquoted) {
+  fields.clear();
+  if (!unquoted.empty()) unquoted.clear();
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  // Most lines hold no quote: one memchr finds that out and the fields are
+  // then cut at the commas memchr finds (a byte loop testing for both ','
+  // and '"' cost 12 instructions a byte, gcc 12 -O3).
+  if (std::memchr(p, '"', line.size()) == nullptr) {
+    for (;;) {
+      const void* const comma = std::memchr(p, ',', static_cast<std::size_t>(end - p));
+      const char* const field_end = comma != nullptr ? static_cast<const char*>(comma) : end;
+      fields.push_back(trim(std::string_view(p, static_cast<std::size_t>(field_end - p))));
+      if (comma == nullptr) return;
+      p = field_end + 1;
     }
   }
-  if (quoted) throw std::runtime_error(at_line(source, line_number) + "unterminated quote");
-  fields.push_back(trim(field));
-  return fields;
+  for (;;) {
+    const char* const start = p;
+    while (p != end && *p != ',' && *p != '"') ++p;
+    if (p != end && *p == '"') {
+      std::string& field = unquoted.emplace_back(start, p);
+      bool quoted = false;
+      for (; p != end; ++p) {
+        const char c = *p;
+        if (quoted) {
+          if (c == '"' && p + 1 != end && p[1] == '"') {
+            field += '"';
+            ++p;
+          } else if (c == '"') {
+            quoted = false;
+          } else {
+            field += c;
+          }
+        } else if (c == '"') {
+          quoted = true;
+        } else if (c == ',') {
+          break;
+        } else {
+          field += c;
+        }
+      }
+      if (quoted) throw std::runtime_error(at_line(source, line_number) + "unterminated quote");
+      fields.push_back(trim(field));
+    } else {
+      fields.push_back(trim(std::string_view(start, static_cast<std::size_t>(p - start))));
+    }
+    if (p == end) return;
+    ++p;  // past the comma
+  }
 }
 
-double parse_number(const std::string& field, const std::string& column, const std::string& source,
+/// Throws "<file>:<line>: column "<name>": <what>". Out of line and called
+/// only on an error: building that location for every number, as the parser
+/// did, cost 111 M of the 216 M instructions of the default mission's files.
+[[noreturn, gnu::cold, gnu::noinline]] void throw_at_column(const std::string& source,
+                                                             std::size_t line_number,
+                                                             const std::string& column,
+                                                             std::string_view what) {
+  std::string message = at_line(source, line_number) + "column \"" + column + "\": ";
+  message += what;
+  throw std::runtime_error(message);
+}
+
+/// Throws naming the field: "... column "<name>": "<field>" <problem>".
+[[noreturn, gnu::cold, gnu::noinline]] void throw_bad_number(const std::string& source,
+                                                              std::size_t line_number,
+                                                              const std::string& column,
+                                                              std::string_view field,
+                                                              std::string_view problem) {
+  std::string what = "\"";
+  what += field;
+  what += "\" ";
+  what += problem;
+  throw_at_column(source, line_number, column, what);
+}
+
+double parse_number(std::string_view field, const std::string& column, const std::string& source,
                     std::size_t line_number) {
-  const std::string where = at_line(source, line_number) + "column \"" + column + "\": ";
-  if (field.empty()) throw std::runtime_error(where + "empty field (expected a number)");
+  if (field.empty()) throw_at_column(source, line_number, column, "empty field (expected a number)");
   const char* begin = field.data();
   const char* end = field.data() + field.size();
   if (*begin == '+') ++begin;  // from_chars takes no leading '+'
   double value = 0.0;
   const auto result = std::from_chars(begin, end, value);
+  if (result.ec == std::errc() && result.ptr == end && std::isfinite(value)) return value;
   if (result.ec == std::errc::result_out_of_range) {
-    throw std::runtime_error(where + "\"" + field + "\" is out of the range of a double");
+    throw_bad_number(source, line_number, column, field, "is out of the range of a double");
   }
   if (result.ec != std::errc() || result.ptr != end) {
-    throw std::runtime_error(where + "\"" + field + "\" is not a number");
+    throw_bad_number(source, line_number, column, field, "is not a number");
   }
-  if (!std::isfinite(value)) {
-    throw std::runtime_error(where + "\"" + field + "\" is not a finite number");
-  }
-  return value;
+  throw_bad_number(source, line_number, column, field, "is not a finite number");
 }
 
 /// The tables parsed so far, by file and columns, each with the bytes it was
@@ -146,23 +203,33 @@ CsvTable read(const std::string& path, const std::vector<std::string>* wanted) {
   if (std::optional<CsvTable> cached = parsed_cache().find(key, [&](const std::string& b) { return b == bytes; })) {
     return std::move(*cached);
   }
-  std::istringstream in(bytes);
-
   CsvTable table;
   table.source = path;
   std::vector<std::string> header;
   std::vector<std::size_t> field_of_column;  // header field index of each stored column
-  std::string line;
+  std::vector<std::string_view> fields;       // of the current line, reused
+  std::deque<std::string> unquoted;           // its fields that held quotes, unescaped
   std::size_t line_number = 0;
-  while (std::getline(in, line)) {
+  // One pass over the bytes: lines are views between '\n's (as std::getline
+  // cut them: no empty line after a final '\n'), fields are views into the
+  // lines, numbers are read from the views. The default mission's 21 files
+  // (818 KB) cost 216 M instructions with a string per line and per field,
+  // 46 M so (callgrind, gcc 12 -O3), of which from_chars is 22 M.
+  const char* next = bytes.data();
+  const char* const bytes_end = bytes.data() + bytes.size();
+  while (next != bytes_end) {
+    const void* const newline = std::memchr(next, '\n', static_cast<std::size_t>(bytes_end - next));
+    const char* const line_end = newline != nullptr ? static_cast<const char*>(newline) : bytes_end;
+    std::string_view line(next, static_cast<std::size_t>(line_end - next));
+    next = newline != nullptr ? line_end + 1 : bytes_end;
     ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line_number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // BOM
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line_number == 1 && line.starts_with("\xEF\xBB\xBF")) line.remove_prefix(3);  // BOM
     if (is_blank_or_comment(line)) continue;
-    const std::vector<std::string> fields = split_fields(line, path, line_number);
+    split_fields(line, path, line_number, fields, unquoted);
 
     if (header.empty()) {
-      header = fields;
+      header.assign(fields.begin(), fields.end());
       table.header_line = line_number;
       for (std::size_t i = 0; i < header.size(); ++i) {
         if (header[i].empty()) {
@@ -212,7 +279,6 @@ CsvTable read(const std::string& path, const std::vector<std::string>* wanted) {
     }
     table.line_numbers.push_back(line_number);
   }
-  if (in.bad()) throw std::runtime_error(path + ": error while reading the file");
   if (header.empty()) {
     throw std::runtime_error(path +
                              ": no header row (the file is empty or holds only comments and "

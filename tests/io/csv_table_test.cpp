@@ -88,6 +88,44 @@ TEST_CASE("comments, blank lines, CRLF, quotes and signs are read into named col
   std::filesystem::remove(path);
 }
 
+TEST_CASE("a byte-order mark, tabs, quoted commas and doubled quotes are read as RFC 4180 has them") {
+  const std::string path = write_temp_file(
+      "quotes.csv",
+      "\xEF\xBB\xBF"
+      "t_s,\"label, with a comma\",\"say \"\"hi\"\"\"\n"
+      "\t1\t, \" 2.5 \" ,+3\n"
+      "4,5\"0\",-6");  // no line end after the last row
+  const CsvTable csv = read_csv_table(path);
+  // The mark is dropped from line 1, so the first name is t_s; a comma inside
+  // quotes is text, "" inside quotes is one quote; spaces and tabs around a
+  // field go, also those inside its quotes; a quote may open mid-field.
+  CHECK(csv.header_line == 1);
+  CHECK(csv.columns == std::vector<std::string>{"t_s", "label, with a comma", "say \"hi\""});
+  CHECK(csv.line_numbers == std::vector<std::size_t>{2, 3});
+  CHECK(csv.column("t_s") == std::vector<double>{1.0, 4.0});
+  CHECK(csv.column("label, with a comma") == std::vector<double>{2.5, 50.0});
+  CHECK(csv.column("say \"hi\"") == std::vector<double>{3.0, -6.0});
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("a byte-order mark after line 1 is part of the text") {
+  const std::string path = write_temp_file("late_bom.csv", "# c\n\xEF\xBB\xBFt_s\n1\n");
+  const CsvTable csv = read_csv_table(path);
+  CHECK(csv.columns == std::vector<std::string>{"\xEF\xBB\xBFt_s"});
+  CHECK_FALSE(csv.has("t_s"));
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("chosen columns skip quoted text that holds commas") {
+  const std::string path =
+      write_temp_file("text_cols.csv", "name,x,note\n\"a, b\",1,\"\"\n\"c\",2, \"d,e,f\" \n");
+  const CsvTable csv = read_csv_table(path, {"x"});
+  CHECK(csv.columns == std::vector<std::string>{"x"});
+  CHECK(csv.column("x") == std::vector<double>{1.0, 2.0});
+  CHECK(csv.line_numbers == std::vector<std::size_t>{2, 3});
+  std::filesystem::remove(path);
+}
+
 TEST_CASE("the Castor 4A thrust file is read with its header and every row") {
   RLVSIM_SKIP_WITHOUT_SHARED(kCastorFile);
   const CsvTable csv = read_csv_table(kCastorFile);
@@ -180,6 +218,29 @@ TEST_CASE("a field that is not a finite number names its line and column") {
         temp_path("huge.csv") + ":2: column \"a\": \"1e999\" is out of the range of a double");
   CHECK(read_error("blank.csv", "a,b\n1, \n") ==
         temp_path("blank.csv") + ":2: column \"b\": empty field (expected a number)");
+}
+
+TEST_CASE("a quote left open names its line, also in a column not asked for") {
+  CHECK(read_error("open_quote.csv", "a,b\n1,2\n3,\"4\n5,6\n") ==
+        temp_path("open_quote.csv") + ":3: unterminated quote");
+  CHECK(read_error("open_header.csv", "# c\na,\"b\n1,2\n") ==
+        temp_path("open_header.csv") + ":2: unterminated quote");
+  const std::string path = write_temp_file("open_text.csv", "x,note\n1,ok\n2,\"open\n");
+  CHECK(error_of([&] { read_csv_table(path, {"x"}); }) == path + ":3: unterminated quote");
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("one leading plus is allowed, quotes do not make a number text, an empty quoted field is empty") {
+  CHECK(read_error("plus_only.csv", "a\n+\n") ==
+        temp_path("plus_only.csv") + ":2: column \"a\": \"+\" is not a number");
+  CHECK(read_error("plus_twice.csv", "a\n++5\n") ==
+        temp_path("plus_twice.csv") + ":2: column \"a\": \"++5\" is not a number");
+  CHECK(read_error("quoted_empty.csv", "a,b\n\"\",2\n") ==
+        temp_path("quoted_empty.csv") + ":2: column \"a\": empty field (expected a number)");
+  CHECK(read_error("quoted_comma.csv", "a\n\"1,5\"\n") ==
+        temp_path("quoted_comma.csv") + ":2: column \"a\": \"1,5\" is not a number");
+  CHECK(read_error("inner_blank.csv", "a\n7 8\n") ==
+        temp_path("inner_blank.csv") + ":2: column \"a\": \"7 8\" is not a number");
 }
 
 TEST_CASE("a bad header names its line") {
