@@ -48,16 +48,15 @@ find_package(NLopt 2.7 REQUIRED CONFIG PATH_SUFFIXES nlopt_cxx NO_DEFAULT_PATH
 # Without it, rlvsim builds and refuses to run a campaign under mpirun.
 find_package(MPI COMPONENTS C)
 
-# ---- Version string: git describe, fixed at configure time -------------------
-execute_process(COMMAND git describe --always --dirty --tags
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-  OUTPUT_VARIABLE RLVSIM_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
-  ERROR_QUIET)
-if(NOT RLVSIM_GIT_DESCRIBE)
-  set(RLVSIM_GIT_DESCRIBE "unknown")
-endif()
-configure_file(${CMAKE_SOURCE_DIR}/cmake/version.h.in
-  ${CMAKE_BINARY_DIR}/generated/rlvsim/version.h @ONLY)
+# ---- Version string: git describe, taken at every build ----------------------
+# cmake/git_version.cmake writes the header at configure time and again at
+# every build (target rlvsim_version), touching it only when the text changes.
+set(RLVSIM_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/rlvsim/version.h)
+set(RLVSIM_VERSION_COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${RLVSIM_VERSION_HEADER}
+  -DPROJECT_VERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/git_version.cmake)
+execute_process(COMMAND ${RLVSIM_VERSION_COMMAND})
+add_custom_target(rlvsim_version COMMAND ${RLVSIM_VERSION_COMMAND} BYPRODUCTS ${RLVSIM_VERSION_HEADER}
+  COMMENT "rlvsim version from git describe" VERBATIM)
 
 # The default job of `rlvsim run` (no CONFIG), embedded in the binary.
 # Its data files are read from the source tree's config/wbrv (or $RLVSIM_DATA_DIR).
@@ -123,6 +122,7 @@ target_compile_options(rlvsim_io PRIVATE ${RLVSIM_WARNINGS})
 
 file(GLOB RLVSIM_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.cpp)
 add_library(rlvsim_sim STATIC ${RLVSIM_SIM_SOURCES})
+add_dependencies(rlvsim_sim rlvsim_version)  # sim/job.cpp, campaign*.cpp, ascent_optimizer.cpp include it
 target_include_directories(rlvsim_sim PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(rlvsim_sim PUBLIC rlvsim_model rlvsim_solvers rlvsim_io NLopt::nlopt_cxx)
 target_compile_options(rlvsim_sim PRIVATE ${RLVSIM_WARNINGS})
@@ -133,6 +133,7 @@ target_compile_definitions(rlvsim_sim PRIVATE
 file(GLOB RLVSIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
 if(RLVSIM_APP_SOURCES)
   add_executable(rlvsim ${RLVSIM_APP_SOURCES})
+  add_dependencies(rlvsim rlvsim_version)  # app/main.cpp includes it
   target_link_libraries(rlvsim PRIVATE rlvsim_sim CLI11::CLI11)
   target_include_directories(rlvsim PRIVATE ${CMAKE_BINARY_DIR}/generated)
   target_compile_options(rlvsim PRIVATE ${RLVSIM_WARNINGS})
