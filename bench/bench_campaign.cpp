@@ -37,6 +37,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "bench/bench_shell.h"
 #include "io/config_reader.h"
 #include "sim/campaign.h"
 
@@ -45,24 +46,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 const std::string kData = std::string(RLVSIM_SOURCE_DIR_BENCH) + "/config/wbrv";
 
-struct Shell {
-  int exit_code = -1;
-  std::string output;
-  double wall_s = 0.0;
-};
-
-Shell shell(const std::string& command) {
-  const auto start = Clock::now();
-  Shell r;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
-  return r;
-}
+using rlvsim::bench::Shell;
+using rlvsim::bench::shell;
 
 /// The campaign's wall time as `rlvsim montecarlo` prints it ("... in 12.3 s (0.65 runs/s)").
 double campaign_seconds(const std::string& output) {

@@ -55,6 +55,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "bench/bench_shell.h"
 #include "model/ellipsoid.h"
 #include "sim/job.h"
 #include "sim/sim_config.h"
@@ -455,6 +456,43 @@ int main(int argc, char** argv) {
       out["output"][selection] = {{"job_100hz_wall_s", job}, {"job_without_output_wall_s", null},
                                   {"added_fraction", (job - null) / null}, {"job_100hz_one_thread_wall_s", one},
                                   {"added_fraction_one_thread", (one - null) / null}};
+    }
+  }
+  if (selected(only, "output")) {
+    // The same as a user runs it: fresh `rlvsim run` processes of the default
+    // job, whose start-up (libraries, config parse, tables, a cold heap) the
+    // in-process repeats above find done. The settings alternate, so that a
+    // slow spell of the machine does not fall on one of them alone.
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe").parent_path() / "rlvsim";
+    if (!solver_patch.empty()) {
+      std::printf("\n(--solver given: the process timings, which run the default job as it is, are skipped)\n");
+    } else if (!std::filesystem::exists(exe)) {
+      std::printf("\n(no %s beside this program: the process timings are skipped)\n", exe.c_str());
+    } else {
+      const std::string h5 = (std::filesystem::temp_directory_path() / "bench_mission_process.h5").string();
+      const std::vector<std::pair<std::string, std::string>> settings = {
+          {"events only", "--output-rate 0.001"},
+          {"100 Hz, every signal", "--output-rate 100"},
+          {"100 Hz, kinematic signals", "--output-rate 100 --output-signals kinematic"}};
+      std::map<std::string, std::vector<double>> walls;
+      for (int i = 0; i < std::max(repeat, 1); ++i) {
+        for (const auto& setting : settings) {
+          const rlvsim::bench::Shell r =
+              rlvsim::bench::shell("'" + exe.string() + "' run -o '" + h5 + "' " + setting.second + " > /dev/null");
+          if (r.exit_code != 0) throw std::runtime_error("rlvsim run " + setting.second + " failed: " + r.output);
+          walls[setting.first].push_back(r.wall_s);
+        }
+      }
+      std::filesystem::remove(h5);
+      const double base = median(walls[settings[0].first]);
+      std::printf("\nwhole job as a process (`rlvsim run`, default job, median of %d):\n", std::max(repeat, 1));
+      for (const auto& setting : settings) {
+        const double w = median(walls[setting.first]);
+        std::printf("  %-26s %.3f s", setting.first.c_str(), w);
+        if (&setting != &settings[0]) std::printf(", output adds %.3f s = %.1f %%", w - base, 100.0 * (w - base) / base);
+        std::printf("\n");
+        out["process"][setting.first] = {{"wall_s", w}, {"samples", walls[setting.first]}};
+      }
     }
   }
   if (!json_path.empty()) std::ofstream(json_path) << out.dump(2) << '\n';

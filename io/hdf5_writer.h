@@ -65,6 +65,7 @@
 
 #include <cstddef>
 #include <concepts>
+#include <memory>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -196,7 +197,7 @@ class TrajectoryWriter {
 
   /// One block per signal, in declaration order: signal s's rows are the
   /// block_rows x columns values from block_rows * column_offsets_[s] on.
-  std::vector<double> buffer_;
+  std::unique_ptr<double[]> buffer_;
   std::vector<std::size_t> value_block_start_;  ///< [-] buffer index of row 0 of each row value
   std::vector<std::size_t> value_row_stride_;   ///< [-] buffer distance between rows of each row value
   std::size_t buffered_rows_ = 0;
