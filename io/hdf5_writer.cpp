@@ -226,7 +226,7 @@ void TrajectoryWriter::append_row(std::span<const double> row) {
     buffer[value_block_start_[v] + buffered_rows_ * value_row_stride_[v]] = row[v];
   }
   ++buffered_rows_;
-  // Blocks end on chunk boundaries, also after a flush() wrote a partial block.
+  // Blocks end on block boundaries (whole chunks), also after a flush() wrote a partial block.
   // A full block is flushed at once, so that the file on disk never holds a
   // block whose metadata was not written.
   if (rows_written() % block_rows_ == 0) flush();

@@ -110,10 +110,16 @@ void check_sample_rows(const TrajectoryReader& reader, std::size_t n) {
   }
 }
 
-// Shape of a dataset through the raw C API (independent of TrajectoryReader).
-std::vector<hsize_t> raw_dims(hid_t file, const std::string& dataset_path) {
+// A dataset opened through the raw C API (independent of TrajectoryReader).
+rlvsim::DatasetHandle raw_dataset(hid_t file, const std::string& dataset_path) {
   rlvsim::DatasetHandle dataset(H5Dopen2(file, dataset_path.c_str(), H5P_DEFAULT));
   REQUIRE(dataset.valid());
+  return dataset;
+}
+
+// Shape of a dataset through the raw C API.
+std::vector<hsize_t> raw_dims(hid_t file, const std::string& dataset_path) {
+  const rlvsim::DatasetHandle dataset = raw_dataset(file, dataset_path);
   rlvsim::DataspaceHandle space(H5Dget_space(dataset.get()));
   const int rank = H5Sget_simple_extent_ndims(space.get());
   REQUIRE(rank >= 0);
@@ -165,7 +171,7 @@ TEST_CASE("a trajectory of 2500 rows written in blocks of 1024 reads back exactl
   CHECK(raw_dims(file.get(), "/trajectory/mass") == std::vector<hsize_t>{kRows});
 }
 
-TEST_CASE("every trajectory dataset is chunked by block_rows rows, extendible without limit and unfiltered") {
+TEST_CASE("every trajectory dataset is chunked by the 1024-row block it is written in, extendible without limit and unfiltered") {
   const ScratchFolder folder("chunks");
   const std::string path = folder.file("run.h5");
   {
@@ -175,9 +181,7 @@ TEST_CASE("every trajectory dataset is chunked by block_rows rows, extendible wi
   const rlvsim::FileHandle file = raw_open(path);
   for (const SignalSpec& signal : test_signals()) {
     INFO("signal ", signal.name);
-    const std::string name = "/trajectory/" + signal.name;
-    rlvsim::DatasetHandle dataset(H5Dopen2(file.get(), name.c_str(), H5P_DEFAULT));
-    REQUIRE(dataset.valid());
+    const rlvsim::DatasetHandle dataset = raw_dataset(file.get(), "/trajectory/" + signal.name);
     rlvsim::PropertyListHandle dcpl(H5Dget_create_plist(dataset.get()));
     REQUIRE(H5Pget_layout(dcpl.get()) == H5D_CHUNKED);
     std::array<hsize_t, 2> chunk{};
@@ -211,9 +215,7 @@ TEST_CASE("chunks are kDefaultChunkRows long when that divides the block, and a 
   const rlvsim::FileHandle file = raw_open(path);
   for (const SignalSpec& signal : test_signals()) {
     INFO("signal ", signal.name);
-    const std::string name = "/trajectory/" + signal.name;
-    rlvsim::DatasetHandle dataset(H5Dopen2(file.get(), name.c_str(), H5P_DEFAULT));
-    REQUIRE(dataset.valid());
+    const rlvsim::DatasetHandle dataset = raw_dataset(file.get(), "/trajectory/" + signal.name);
     rlvsim::PropertyListHandle dcpl(H5Dget_create_plist(dataset.get()));
     std::array<hsize_t, 2> chunk{};
     REQUIRE(H5Pget_chunk(dcpl.get(), 2, chunk.data()) >= 1);
