@@ -36,16 +36,13 @@ DatasetHandle create_extendible_dataset(hid_t parent, const std::string& name, h
   // Numbers: no fill of new chunks (every row is written before the extent
   // covers it; the fill was a memset of every chunk, 4 % of a 100 Hz job).
   if (H5Tis_variable_str(type) <= 0 && H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_NEVER) < 0) return DatasetHandle();
-  // No chunk cache: HDF5 then writes each selection straight from the
-  // caller's buffer into the chunk's place in the file (for a chunk larger than
-  // the cache, unfiltered and without fill, HDF5 1.10 bypasses the cache), and
-  // a flush between blocks writes only the new rows. HDF5's default cache, 1
-  // MiB per dataset, kept copies of written chunks: the output thread's heap
-  // grew to about 100 MB at 100 Hz (9,400 heap growths, 28,000 page faults),
-  // and each copy was zeroed and copied first.
-  PropertyListHandle dapl(H5Pcreate(H5P_DATASET_ACCESS));
-  if (!dapl.valid() || H5Pset_chunk_cache(dapl.get(), 1, 0, 1.0) < 0) return DatasetHandle();
-  return DatasetHandle(H5Dcreate2(parent, name.c_str(), type, space.get(), H5P_DEFAULT, dcpl.get(), dapl.get()));
+  // HDF5's default chunk cache, on purpose. Without one (H5Pset_chunk_cache
+  // 0 bytes) HDF5 writes the rows straight to the file and the 100 Hz job ran
+  // with a third of the system time, but a run killed by SIGKILL then left a
+  // file whose chunk index pointed past its end in 1 of 40 kills here (and
+  // once in CI), against none in 60 with the cache
+  // (tests/sim/reliability_run_test.cpp).
+  return DatasetHandle(H5Dcreate2(parent, name.c_str(), type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT));
 }
 
 // Grows a dataset's first dimension to new_rows and writes `data` (row-major,
