@@ -305,6 +305,26 @@ CrossingDirection ActuatorBank::event_direction(std::size_t e) const {
   return Actuator::guard_direction(static_cast<ActuatorGuard>(e % kActuatorGuardCount));
 }
 
+bool Actuator::guard_reads_command(ActuatorGuard guard) {
+  using G = ActuatorGuard;
+  return guard == G::kLeavesRateLimitUp || guard == G::kLeavesRateLimitDown || guard == G::kLeavesUpperStop ||
+         guard == G::kLeavesLowerStop;
+}
+
+bool ActuatorBank::enabled_guards_read_commands(std::span<const ActuatorMode> modes) const {
+  if (modes.size() != size()) {
+    throw std::invalid_argument("ActuatorBank::enabled_guards_read_commands: expected " + std::to_string(size()) +
+                                " modes, got " + std::to_string(modes.size()));
+  }
+  for (const ActuatorMode mode : modes) {
+    for (std::size_t j = 0; j < kActuatorGuardCount; ++j) {
+      const auto guard = static_cast<ActuatorGuard>(j);
+      if (Actuator::guard_active(mode, guard) && Actuator::guard_reads_command(guard)) return true;
+    }
+  }
+  return false;
+}
+
 bool ActuatorBank::event_enabled(std::span<const ActuatorMode> modes, std::size_t e) const {
   return Actuator::guard_active(modes[e / kActuatorGuardCount],
                                 static_cast<ActuatorGuard>(e % kActuatorGuardCount));

@@ -193,6 +193,9 @@ class Actuator {
 
   /// Whether `guard` is searched in `mode`.
   static bool guard_active(ActuatorMode mode, ActuatorGuard guard);
+  /// Whether `guard` reads the command: the four release guards (a_lin with
+  /// the held state); the entry guards read the state alone.
+  static bool guard_reads_command(ActuatorGuard guard);
   static CrossingDirection guard_direction(ActuatorGuard guard);
 
   /// Reset at a located crossing of `crossed` (which must be active in the
@@ -249,6 +252,11 @@ class ActuatorBank {
   std::string event_name(std::size_t e) const;
   CrossingDirection event_direction(std::size_t e) const;
   bool event_enabled(std::span<const ActuatorMode> modes, std::size_t e) const;
+  /// Whether an enabled guard reads a command: some actuator is rate-limited
+  /// or on a stop (its release guard). Otherwise the enabled guards are
+  /// functions of the state alone and event_functions may be given NaN
+  /// commands (only the disabled guards are then NaN).
+  bool enabled_guards_read_commands(std::span<const ActuatorMode> modes) const;
   /// g of every event (enabled or not) into g, size event_count().
   void event_functions(std::span<const double> y, std::span<const double> commands,
                        std::span<double> g) const;

@@ -73,6 +73,16 @@ double DescentGuidance::bearing_to_target_rad(double longitude_rad, double sin_l
                     cos_latitude * sin_target_latitude_ - sin_latitude * cos_target_latitude_ * std::cos(dl));
 }
 
+double DescentGuidance::heading_error_rad(double bearing_rad, const Eigen::Vector3d& v_ned_m_s) {
+  const double heading_rad = std::atan2(v_ned_m_s.y(), v_ned_m_s.x());
+  return wrap_angle_difference(bearing_rad, heading_rad);
+}
+
+double DescentGuidance::heading_error_rad(double latitude_rad, double longitude_rad,
+                                          const Eigen::Vector3d& v_ned_m_s) const {
+  return heading_error_rad(bearing_to_target_rad(latitude_rad, longitude_rad), v_ned_m_s);
+}
+
 double DescentGuidance::glide_range_m(double altitude_m, double speed_m_s, double lift_to_drag) const {
   const double r = p_.earth_radius_m + altitude_m;
   const double g = p_.gravity_m_s2 * (p_.earth_radius_m / r) * (p_.earth_radius_m / r);
@@ -86,8 +96,7 @@ DescentGuidance::Signals DescentGuidance::signals(const DescentGuidanceInputs& i
   s.range_to_go_m = range_to_go_m(in.latitude_rad, in.longitude_rad, cos_latitude);
   s.glide_range_m = glide_range_m(in.altitude_m, in.v_ned_m_s.norm(), in.lift_to_drag);
   s.bearing_rad = bearing_to_target_rad(in.longitude_rad, sin_latitude, cos_latitude);
-  const double heading_rad = std::atan2(in.v_ned_m_s.y(), in.v_ned_m_s.x());
-  s.heading_error_rad = wrap_angle_difference(s.bearing_rad, heading_rad);
+  s.heading_error_rad = heading_error_rad(s.bearing_rad, in.v_ned_m_s);
   const double n_on = p_.load_onset_fraction * p_.max_load_factor;
   s.load_ramp = ramp01((in.load_factor - n_on) / (p_.max_load_factor - n_on));
   const double q_on = p_.heat_flux_onset_fraction * p_.max_heat_flux_W_m2;

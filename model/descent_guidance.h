@@ -175,6 +175,10 @@ class DescentGuidance {
   double range_to_go_m(double latitude_rad, double longitude_rad) const;
   /// [rad] initial great-circle bearing from (latitude, longitude) to the target.
   double bearing_to_target_rad(double latitude_rad, double longitude_rad) const;
+  /// [rad] dpsi = wrap(psi_T - psi_v) at (latitude, longitude) [rad] with the
+  /// Earth-relative v_ned [m/s]: the heading error of command() (bit for bit,
+  /// the same expressions), from the position and velocity alone.
+  double heading_error_rad(double latitude_rad, double longitude_rad, const Eigen::Vector3d& v_ned_m_s) const;
   /// [m] s_glide at altitude [m], speed [m/s] and L/D [-] (file comment).
   double glide_range_m(double altitude_m, double speed_m_s, double lift_to_drag) const;
 
@@ -192,6 +196,8 @@ class DescentGuidance {
   // sine) given: signals() takes them once for both.
   double range_to_go_m(double latitude_rad, double longitude_rad, double cos_latitude) const;
   double bearing_to_target_rad(double longitude_rad, double sin_latitude, double cos_latitude) const;
+  /// The heading error from a bearing psi_T [rad] and v_ned [m/s].
+  static double heading_error_rad(double bearing_rad, const Eigen::Vector3d& v_ned_m_s);
   /// [rad] dpsi_db + s dpsi (file comment): the one formula of the reversal g.
   double g_bank_reversal(double heading_error_rad, BankSide side) const;
 

@@ -160,9 +160,16 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
   const Eigen::Matrix3d C_ned_from_eci = f.C_ned_from_ecef * f.C_ecef_from_eci;
   const double qbar = f.air.dynamic_pressure_Pa;
   read_state_signals(y, s);
-  if (what == Evaluation::kKinematics) {
-    if (!ydot.empty()) throw std::logic_error("MissionSystem::evaluate: kKinematics gives no derivatives");
+  if (what == Evaluation::kKinematics || what == Evaluation::kEventStates) {
+    if (!ydot.empty()) throw std::logic_error("MissionSystem::evaluate: kKinematics and kEventStates give no derivatives");
     mark_not_evaluated(s);
+    if (what == Evaluation::kEventStates) {
+      if (on_pad) throw std::logic_error("MissionSystem::evaluate: kEventStates on the pad (the lift-off g reads the thrust)");
+      if (!stacked) {
+        s.descent_command.heading_error_rad =
+            descent_guidance_.heading_error_rad(f.geodetic.latitude_rad, f.geodetic.longitude_rad, f.v_ned);
+      }
+    }
     return RhsStatus::kOk;
   }
 
@@ -351,9 +358,22 @@ RhsStatus MissionSystem::rhs(double t, std::span<const double> y, std::span<doub
   return evaluate(t, y, s, ydot, Evaluation::kDerivatives);
 }
 
+MissionSystem::Evaluation MissionSystem::event_evaluation() const {
+  // Only the release guards of a saturated actuator read the commands, and
+  // with them the whole chain of loads, guidance, autopilot and allocation;
+  // off the pad the other g-functions read the state and the environment.
+  const bool chain = mode_.phase == MissionPhase::kOnPad || actuators_.enabled_guards_read_commands(mode_.actuators);
+  return chain ? Evaluation::kEvents : Evaluation::kEventStates;
+}
+
 void MissionSystem::event_functions(double t, std::span<const double> y, std::span<double> g) const {
+  event_functions(t, y, g, event_evaluation());
+}
+
+void MissionSystem::event_functions(double t, std::span<const double> y, std::span<double> g,
+                                    Evaluation what) const {
   MissionSignals s;
-  evaluate(t, y, s, {}, Evaluation::kEvents);
+  evaluate(t, y, s, {}, what);
   const MissionEventModels models{config_,         ascent_guidance_, motor_,
                                   liftoff_aero_,   descent_guidance_, allocation_,
                                   output_signals_.launch_point().altitude_m};
@@ -549,6 +569,8 @@ void MissionSystem::mark_not_evaluated(MissionSignals& s) const {
   f.M_total_cm_body.setConstant(kNaN);
   f.specific_force_body.setConstant(kNaN);
   s.motor.thrust_N = kNaN;
+  s.motor.F_thrust_body_N.setConstant(kNaN);
+  s.weight_N = kNaN;
   s.load_factor = kNaN;
   s.alpha_cmd_rad = s.bank_cmd_rad = kNaN;
   s.ins.omega_body.setConstant(kNaN);

@@ -109,6 +109,16 @@ class MissionSystem : public RecordableSystem {
     /// M_fins_body and what is summed from them are then NaN. The winged
     /// body's loads are evaluated: its load factor feeds the descent guidance.
     kEvents,
+    /// What the g-functions read while none of them reads a command (no
+    /// actuator rate-limited or on a stop: ActuatorBank::
+    /// enabled_guards_read_commands) and the vehicle is off the pad (the
+    /// lift-off g reads the thrust and the weight): step 1, the state
+    /// signals (kKinematics without the Euler angles) and, after separation,
+    /// the descent guidance's heading error (the bank-reversal g). Everything
+    /// else is NaN, the actuator commands included, and so are the g-values
+    /// of the events not searched then. About 5,000 instructions against
+    /// 20,000-30,000 for kEvents (callgrind, README Performance).
+    kEventStates,
     /// The kinematic signals only (sim/core_signals.h SignalDef): step 1
     /// (frames, geodetic position, atmosphere, wind, air data, gravity, Euler
     /// angles), the heat flux, the actuator positions and the booster's
@@ -124,6 +134,15 @@ class MissionSystem : public RecordableSystem {
   /// empty (with Evaluation::kDerivatives or kOutput).
   RhsStatus evaluate(double t, std::span<const double> y, MissionSignals& s, std::span<double> ydot,
                      Evaluation what = Evaluation::kOutput) const;
+
+  /// What event_functions() evaluates in the current mode: kEventStates, or
+  /// kEvents on the pad and while an actuator is rate-limited or on a stop.
+  Evaluation event_evaluation() const;
+  /// The g-values from an evaluation `what` (kEvents, kEventStates or
+  /// kOutput); event_functions(t, y, g) passes event_evaluation(). The
+  /// searched events' values are the same bits for every `what` that
+  /// evaluates what they read (tests/sim/mission_evaluation_test.cpp).
+  void event_functions(double t, std::span<const double> y, std::span<double> g, Evaluation what) const;
 
   const MissionMode& mode() const { return mode_; }
 

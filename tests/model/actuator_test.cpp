@@ -40,6 +40,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <span>
@@ -308,6 +309,37 @@ TEST_CASE("each mode searches exactly the guards that can end it, in the documen
   // The bank's directions cast onto the integrator's (same values by contract).
   CHECK(static_cast<int>(CrossingDirection::kRising) == static_cast<int>(EventDirection::kRising));
   CHECK(static_cast<int>(CrossingDirection::kFalling) == static_cast<int>(EventDirection::kFalling));
+}
+
+TEST_CASE("only the release guards read the command, so a bank with every actuator linear searches state alone") {
+  using G = ActuatorGuard;
+  using M = ActuatorMode;
+  // The guard formulas of the file comment: a_lin appears in the four release guards only.
+  const Actuator a(fin());
+  for (std::size_t k = 0; k < kActuatorGuardCount; ++k) {
+    const auto guard = static_cast<G>(k);
+    const bool reads = a.guard(guard, 0.05, 0.3, 0.1) != a.guard(guard, 0.05, 0.3, -0.2);
+    CHECK(Actuator::guard_reads_command(guard) == reads);
+  }
+  StateLayout layout;
+  ActuatorParameters flap = fin();
+  flap.name = "body_flap";
+  const ActuatorBank bank({fin(), flap}, layout);
+  CHECK_FALSE(bank.enabled_guards_read_commands(std::vector<M>{M::kLinear, M::kLinear}));
+  for (const M saturated : {M::kRateLimitedUp, M::kRateLimitedDown, M::kAtUpperStop, M::kAtLowerStop}) {
+    CHECK(bank.enabled_guards_read_commands(std::vector<M>{M::kLinear, saturated}));
+    CHECK(bank.enabled_guards_read_commands(std::vector<M>{saturated, M::kLinear}));
+  }
+  CHECK_THROWS_AS(bank.enabled_guards_read_commands(std::vector<M>{M::kLinear}), std::invalid_argument);
+  // With every actuator linear, NaN commands leave every enabled guard as it is.
+  const std::vector<double> y = {0.05, 0.3, -0.1, -0.2};
+  const std::vector<M> linear = {M::kLinear, M::kLinear};
+  std::vector<double> g_command(bank.event_count()), g_nan(bank.event_count());
+  bank.event_functions(y, std::vector<double>{0.1, -0.3}, g_command);
+  bank.event_functions(y, std::vector<double>(2, std::numeric_limits<double>::quiet_NaN()), g_nan);
+  for (std::size_t e = 0; e < bank.event_count(); ++e) {
+    if (bank.event_enabled(linear, e)) CHECK(g_nan[e] == g_command[e]);
+  }
 }
 
 TEST_CASE("settle chooses the mode from the state and the command, saturating only when pushed "

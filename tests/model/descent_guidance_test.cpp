@@ -265,6 +265,7 @@ TEST_CASE("range, bearing and the bank-reversal g are those of the formulas with
         const DescentGuidanceCommand c = g.command(in, side);
         CHECK(c.range_to_go_m == range);
         CHECK(c.bearing_to_target_rad == bearing);
+        CHECK(g.heading_error_rad(phi, lambda, in.v_ned_m_s) == c.heading_error_rad);  // the root functions' path
         CHECK(g.g_bank_reversal(c, side) == g.g_bank_reversal(in, side));
         const DescentGuidanceSwitches sw = g.switching_functions(in, side);
         CHECK(sw.bank_limit == c.range_to_go_m - c.glide_range_m * std::cos(p.max_bank_rad));

@@ -3,10 +3,12 @@
 // lift-off to touch down, the integrator and settings of the job):
 //   - at every right-hand side: the derivatives of kDerivatives (no output-only
 //     Euler angles) are those of kOutput, bit for bit;
-//   - at every root-function call: the mission g-functions of kEvents (no
-//     stack aero loads at the achieved deflections) and the actuator commands
-//     the actuator-limit g-functions read are those of kOutput, bit for bit,
-//     in the stacked phases and after separation alike.
+//   - at every root-function call: every searched g-value of
+//     event_functions() (kEventStates, or kEvents while an actuator is
+//     saturated) is that of a kOutput evaluation, bit for bit; and the
+//     mission g-functions of kEvents (no stack aero loads at the achieved
+//     deflections) and the actuator commands the release guards read are
+//     those of kOutput, in the stacked phases and after separation alike.
 // Bit for bit, not within a tolerance: the reduced evaluations skip work, they
 // must not change a value (the mission's HDF5 output is compared the same way).
 // Also: the actuator values held in place reject more than their capacity.
@@ -73,26 +75,35 @@ class CheckedMission final : public rlvsim::OdeSystem {
   }
 
   void event_functions(double t, std::span<const double> y, std::span<double> g) const override {
-    mission_.event_functions(t, y, g);  // kEvents
+    mission_.event_functions(t, y, g);  // event_evaluation(): kEventStates or kEvents
+    // What the integrator searches must be the full evaluation's bits.
+    std::vector<double> g_full(g.size());
+    mission_.event_functions(t, y, g_full, MissionSystem::Evaluation::kOutput);
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      if (mission_.event_enabled(i) && !same_bits(g[i], g_full[i])) ++event_mismatches;
+    }
+    // kEvents (the chain without the stack's loads), whichever path was taken:
+    // its mission g-functions, searched or not, and its commands.
     MissionSignals reduced, full;
     mission_.evaluate(t, y, reduced, {}, MissionSystem::Evaluation::kEvents);
     mission_.evaluate(t, y, full, {}, MissionSystem::Evaluation::kOutput);
     const rlvsim::MissionEventModels models{config_,           ascent_guidance_, motor_,       liftoff_aero_,
                                             descent_guidance_, allocation_,      config_.initial.altitude_m};
-    std::vector<double> g_reduced(rlvsim::kMissionEventsWithSwitches), g_full(rlvsim::kMissionEventsWithSwitches);
+    std::vector<double> g_reduced(rlvsim::kMissionEventsWithSwitches), g_mission_full(rlvsim::kMissionEventsWithSwitches);
     rlvsim::mission_event_functions(models, mission_.mode(), t, reduced, g_reduced);
-    rlvsim::mission_event_functions(models, mission_.mode(), t, full, g_full);
-    for (std::size_t i = 0; i < g_full.size(); ++i) {
-      if (!same_bits(g_reduced[i], g_full[i]) || !same_bits(g[i], g_full[i])) ++event_mismatches;
+    rlvsim::mission_event_functions(models, mission_.mode(), t, full, g_mission_full);
+    for (std::size_t i = 0; i < g_mission_full.size(); ++i) {
+      if (!same_bits(g_reduced[i], g_mission_full[i])) ++event_mismatches;
     }
     REQUIRE(reduced.actuator_command_rad.size() == full.actuator_command_rad.size());
     for (std::size_t k = 0; k < full.actuator_command_rad.size(); ++k) {
       if (!same_bits(reduced.actuator_command_rad[k], full.actuator_command_rad[k])) ++command_mismatches;
     }
     (rlvsim::stack_attached(mission_.mode().phase) ? stacked_event_calls : winged_event_calls)++;
+    (mission_.event_evaluation() == MissionSystem::Evaluation::kEvents ? chain_event_calls : state_event_calls)++;
   }
 
-  mutable long rhs_calls = 0, stacked_event_calls = 0, winged_event_calls = 0;
+  mutable long rhs_calls = 0, stacked_event_calls = 0, winged_event_calls = 0, chain_event_calls = 0, state_event_calls = 0;
   mutable long derivative_mismatches = 0, event_mismatches = 0, command_mismatches = 0;
 
  private:
@@ -127,6 +138,13 @@ TEST_CASE("the derivatives' and the events' evaluations give the full evaluation
   CHECK(checked.stacked_event_calls > 1000);
   CHECK(checked.winged_event_calls > 1000);
   CHECK(checked.rhs_calls > 10000);
+  // Both event evaluations were exercised: kEvents on the pad and while an
+  // actuator is saturated (the mission has some 20 rate- and position-limit
+  // episodes, tens to hundreds of calls each), kEventStates the rest.
+  CHECK(checked.chain_event_calls > 100);
+  CHECK(checked.state_event_calls > 10000);
+  MESSAGE("root-function calls: " << checked.chain_event_calls << " with the command chain, "
+                                  << checked.state_event_calls << " from the state");
   CHECK(checked.derivative_mismatches == 0);
   CHECK(checked.event_mismatches == 0);
   CHECK(checked.command_mismatches == 0);
