@@ -8,7 +8,12 @@
 //   - the projected time of 1000 runs on this machine at the 2-thread rate
 //     (target: 2 min for 1000 runs of the full mission);
 //   - under mpirun, each rank's runs, their summed time and when its last row
-//     came in, as rlvsim prints them (how evenly the runs were dealt).
+//     came in, as rlvsim prints them (how evenly the runs were dealt);
+//   - the machine's own ceiling for two workers (if the rlvsim program is
+//     found): the same 1-thread campaign of runs/2 runs as one process alone,
+//     then as two processes at once, sharing nothing; 2 x alone / together is
+//     the most any 2-worker campaign can gain on this machine at this time
+//     (the two cores slow each other through shared caches, memory and clock).
 // With --repeat R every measurement is made R times, interleaved (1 thread,
 // 2 threads, 1 process, 2 ranks, then again), and the medians are reported:
 // on a machine shared with other work single timings scatter.
@@ -112,7 +117,9 @@ int main(int argc, char** argv) {
   const std::string root = ::geteuid() == 0 ? " --allow-run-as-root" : "";
 
   // Wall times [s] of each repeat: threads 1 and 2; 1 process and 2 ranks, campaign and command.
-  std::vector<double> thread_s[3], one_campaign_s, one_command_s, two_campaign_s, two_command_s;
+  std::vector<double> thread_s[3], one_campaign_s, one_command_s, two_campaign_s, two_command_s, ceiling;
+  const bool have_rlvsim = std::filesystem::exists(rlvsim_exe);
+  const long half = std::max(1L, runs / 2);
   bool mpi_failed = false;
   for (int round = 1; round <= repeat; ++round) {
     if (repeat > 1) std::cout << fmt::format(" repeat {}:\n", round);
@@ -126,6 +133,21 @@ int main(int argc, char** argv) {
       thread_s[threads].push_back(wall);
       std::cout << fmt::format("  threads {}: {:.2f} s, {:.3f} runs/s, {} failed\n", threads, wall, runs / wall,
                                r.failed);
+    }
+    if (have_rlvsim) {
+      std::filesystem::create_directories(tmp);
+      const std::string half_args = fmt::format(" montecarlo --dynamics {} -n {} -j 1 -o ", dynamics, half);
+      const std::string a = rlvsim_exe.string() + half_args + (tmp / "alone_a.h5").string() + " >/dev/null 2>&1";
+      const std::string b = rlvsim_exe.string() + half_args + (tmp / "alone_b.h5").string() + " >/dev/null 2>&1";
+      const Shell alone = shell(a);
+      const Shell together = shell(a + " & " + b + " & wait");
+      std::filesystem::remove_all(tmp);
+      if (alone.exit_code == 0 && together.exit_code == 0) {
+        ceiling.push_back(2.0 * alone.wall_s / together.wall_s);
+        std::cout << fmt::format("  machine ceiling: {} runs in one process alone {:.2f} s, two such processes at "
+                                 "once {:.2f} s: {:.2f} x\n",
+                                 half, alone.wall_s, together.wall_s, ceiling.back());
+      }
     }
     if (!mpi || mpi_failed) continue;
     std::filesystem::create_directories(tmp);
@@ -157,6 +179,13 @@ int main(int argc, char** argv) {
                            runs / t1, t2, runs / t2);
   const double thread_ratio = t1 / t2;
   std::cout << fmt::format("  2 threads / 1 thread: {:.2f} x (target >= 1.8)\n", thread_ratio);
+  if (!ceiling.empty()) {
+    const double c = median(ceiling);
+    std::cout << fmt::format("  machine ceiling for 2 workers (independent processes): {:.2f} x; 2 threads reach "
+                             "{:.0f} % of it\n",
+                             c, 100.0 * thread_ratio / c);
+    out["machine_ceiling"] = {{"ratio", c}, {"all_ratios", ceiling}, {"runs_per_process", half}};
+  }
   for (int threads : {1, 2}) {
     const double wall = median(thread_s[threads]);
     out[fmt::format("threads_{}", threads)] = {{"wall_s", wall}, {"runs_per_s", runs / wall},
