@@ -36,13 +36,20 @@ DatasetHandle create_extendible_dataset(hid_t parent, const std::string& name, h
   // Numbers: no fill of new chunks (every row is written before the extent
   // covers it; the fill was a memset of every chunk, 4 % of a 100 Hz job).
   if (H5Tis_variable_str(type) <= 0 && H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_NEVER) < 0) return DatasetHandle();
-  // HDF5's default chunk cache, on purpose. Without one (H5Pset_chunk_cache
-  // 0 bytes) HDF5 writes the rows straight to the file and the 100 Hz job ran
-  // with a third of the system time, but a run killed by SIGKILL then left a
-  // file whose chunk index pointed past its end in 1 of 40 kills here (and
-  // once in CI), against none in 60 with the cache
-  // (tests/sim/reliability_run_test.cpp).
-  return DatasetHandle(H5Dcreate2(parent, name.c_str(), type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT));
+  // A small chunk cache (TrajectoryWriter::kChunkCacheBytes): HDF5's
+  // default 1 MiB a dataset kept a zeroed copy of every written chunk, about
+  // 100 MB of fresh heap for the 123 datasets of a 100 Hz mission, a third of
+  // its wall time in the kernel (mprotect, page faults). 64 KiB is as fast as
+  // no cache (measured; 256 KiB is slower) and holds a partial chunk between
+  // flushes. Crash robustness does not depend on it: a SIGKILL left an
+  // unreadable file in 2 of 150 kills with the default cache and 1 of 150
+  // with this one (session 9; io/hdf5_writer.h, Crash robustness).
+  PropertyListHandle dapl(H5Pcreate(H5P_DATASET_ACCESS));
+  if (!dapl.valid() || H5Pset_chunk_cache(dapl.get(), TrajectoryWriter::kChunkCacheSlots,
+                                          TrajectoryWriter::kChunkCacheBytes, 1.0) < 0) {
+    return DatasetHandle();
+  }
+  return DatasetHandle(H5Dcreate2(parent, name.c_str(), type, space.get(), H5P_DEFAULT, dcpl.get(), dapl.get()));
 }
 
 // Grows a dataset's first dimension to new_rows and writes `data` (row-major,

@@ -110,6 +110,10 @@ class TrajectoryWriter {
   /// chunks the mission's 36 event flushes wrote 8 MB each (strace: 235 MB
   /// written for a 70 MB file at 100 Hz, 8 MB files at 1 Hz).
   static constexpr std::size_t kDefaultChunkRows = 1024;
+  /// [bytes] each dataset's chunk cache, and its hash slots (a prime; HDF5's
+  /// default is 1 MiB and 521): see create_extendible_dataset.
+  static constexpr std::size_t kChunkCacheBytes = 64 * 1024;
+  static constexpr std::size_t kChunkCacheSlots = 521;
 
   /// Creates (truncates) the file at path with every dataset empty, and flushes
   /// it. Throws std::runtime_error with the path and the reason (missing folder,

@@ -42,10 +42,23 @@ TrajectoryRecorder::~TrajectoryRecorder() {
 
 bool TrajectoryRecorder::flush_due() {
   const auto now = std::chrono::steady_clock::now();
-  if (rows_ == 1 || std::chrono::duration<double>(now - last_flush_).count() >= flush_interval_s_) {
+  const double since_s = std::chrono::duration<double>(now - last_flush_).count();
+  if (rows_ == 1 || since_s >= flush_interval_s_ || (flush_pending_ && since_s >= kEventFlushMinIntervalS)) {
     last_flush_ = now;
+    flush_pending_ = false;
     return true;
   }
+  return false;
+}
+
+bool TrajectoryRecorder::event_flush_due() {
+  const auto now = std::chrono::steady_clock::now();
+  if (std::chrono::duration<double>(now - last_flush_).count() >= kEventFlushMinIntervalS) {
+    last_flush_ = now;
+    flush_pending_ = false;
+    return true;
+  }
+  flush_pending_ = true;
   return false;
 }
 
@@ -87,16 +100,14 @@ void TrajectoryRecorder::on_event(const std::string& name, double t, std::span<c
     try {
       writer_.append_event(name, t, y);
       ++events_;
-      writer_.flush();
-      last_flush_ = std::chrono::steady_clock::now();
+      if (event_flush_due()) writer_.flush();
     } catch (const std::runtime_error& e) {
       throw OutputError(e.what());
     }
     return;
   }
   add(ItemKind::kEvent, t, y, name);
-  add(ItemKind::kFlush, t, {});
-  last_flush_ = std::chrono::steady_clock::now();
+  if (event_flush_due()) add(ItemKind::kFlush, t, {});
   ++events_;
   submit();
   snapshot_stale_ = true;
@@ -195,7 +206,21 @@ void TrajectoryRecorder::rethrow_output_error() {
 void TrajectoryRecorder::finish() {
   if (finished_) return;
   finished_ = true;
-  if (!threaded_) return;
+  if (!threaded_) {
+    if (flush_pending_ && !failed_.load(std::memory_order_acquire)) {
+      flush_pending_ = false;
+      try {
+        writer_.flush();
+      } catch (const std::runtime_error& e) {
+        throw OutputError(e.what());
+      }
+    }
+    return;
+  }
+  if (flush_pending_) {
+    flush_pending_ = false;
+    add(ItemKind::kFlush, last_t_, {});
+  }
   submit();
   {
     std::lock_guard<std::mutex> lock(mutex_);

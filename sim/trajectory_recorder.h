@@ -37,7 +37,13 @@
 // The recorder flushes the file at every event and when flush_interval_s of
 // wall-clock time have passed since the last flush (checked at every row), so
 // a killed run keeps what it computed up to about a second before; the writer
-// also flushes every full block (io/hdf5_writer.h). A wall-clock interval
+// also flushes every full block (io/hdf5_writer.h). Events that come faster
+// than kEventFlushMinIntervalS of wall-clock time after the last flush share
+// the next flush, due that long after it (at the next row, or at finish()): a
+// 100 Hz mission's 36 events come in bursts (eight within 1 s of flight at
+// the aerodynamic handover, a few milliseconds of wall time), and every flush
+// rewrites each dataset's partial chunk and is a moment in which a SIGKILL
+// can leave an unreadable file (io/hdf5_writer.h, Crash robustness). A wall-clock interval
 // rather than one of simulated time: at 100 Hz output a flush every 10 s of
 // flight cost 106 H5Fflush calls and partial-block writes a mission, 10 % of
 // the instructions of the whole job (callgrind, README Performance).
@@ -77,6 +83,9 @@ class TrajectoryRecorder : public OutputSink {
  public:
   static constexpr std::size_t kBatchRows = 256;    ///< [rows] handed to the output thread at once
   static constexpr std::size_t kQueueBatches = 512;  ///< [batches] queued at most (file comment)
+  /// [s] of wall-clock time: an event this soon after the last flush waits for
+  /// the next one, due this long after the last (file comment).
+  static constexpr double kEventFlushMinIntervalS = 0.1;
 
   /// flush_interval_s [s] of wall-clock time; threaded = false evaluates and
   /// writes every row on the calling thread (file comment).
@@ -124,11 +133,14 @@ class TrajectoryRecorder : public OutputSink {
   void write(const Batch& batch);
   void rethrow_output_error();
   bool flush_due();
+  /// At an event: whether to flush now, or else to mark the flush pending.
+  bool event_flush_due();
 
   const RecordableSystem& system_;
   TrajectoryWriter& writer_;
   double flush_interval_s_;
   std::chrono::steady_clock::time_point last_flush_;
+  bool flush_pending_ = false;  ///< an event's flush waits (kEventFlushMinIntervalS)
   double last_t_ = 0.0;
   std::size_t rows_ = 0;
   std::size_t events_ = 0;

@@ -13,8 +13,8 @@
 //    and a file that fills up stops the run at once, keeping a readable file;
 //  - the same config gives bit-identical datasets on every run.
 // The kill and interrupt tests spawn the rlvsim binary (RLVSIM_BINARY) on the
-// WBRV mission, which runs for many seconds, and signal it after it has
-// flushed at least once past the start.
+// WBRV mission with a 2 ms step bound (slow_mission_config: seconds), and
+// signal it after it has flushed at least once past the start.
 
 #include <doctest/doctest.h>
 
@@ -97,6 +97,28 @@ void wait_for_growth(const std::filesystem::path& file, pid_t pid, std::chrono::
   std::this_thread::sleep_for(extra);
 }
 
+/// The calm mission with BDF's step bounded at 2 ms (533,595 steps, 3 s here
+/// against 0.25 s for the default job), so that a signal sent once the file
+/// has grown lands mid-integration on any machine: the default job's
+/// integration now ends before 0.3 s, and a SIGINT after it (while the output
+/// thread drains) rightly leaves a complete run. A folder of links to the
+/// mission's data with the changed config beside them (paths in a config are
+/// relative to its folder).
+std::string slow_mission_config() {
+  const std::filesystem::path dir = rlvsim::test::temp_dir() / "slow_mission";
+  std::filesystem::create_directories(dir);
+  for (const auto& entry : std::filesystem::directory_iterator(kWbrvDir)) {
+    const std::filesystem::path link = dir / entry.path().filename();
+    std::error_code ec;
+    if (!std::filesystem::exists(std::filesystem::symlink_status(link))) std::filesystem::create_symlink(entry.path(), link, ec);
+  }
+  nlohmann::json config = read_json(kWbrvDir + "/mission_calm.json");
+  config["solver"]["max_step_s"] = 0.002;
+  const std::filesystem::path path = dir / "mission_slow.json";
+  std::ofstream(path) << config.dump(1);
+  return path.string();
+}
+
 bool have_h5py() { return std::system("/usr/bin/python3 -c 'import h5py' >/dev/null 2>&1") == 0; }
 
 /// h5py opens the file, every /trajectory dataset has `rows` rows, the status starts with `status`.
@@ -151,9 +173,8 @@ TEST_CASE("a run killed with SIGKILL leaves a readable file with every flushed r
   const std::filesystem::path out = rlvsim::test::temp_dir() / "killed.h5";
   std::filesystem::remove(out);
   const std::string log = (rlvsim::test::temp_dir() / "killed.log").string();
-  // 100 Hz output: the run lasts seconds, long enough to be signalled mid-flight
-  // however fast the integration gets (at 10 Hz it ends in under a second).
-  const pid_t pid = spawn({RLVSIM_BINARY, "run", kWbrvDir + "/mission_calm.json", "-o", out.string(), "--output-rate", "100"}, log);
+  // The slow mission (slow_mission_config) at 100 Hz output: signalled mid-integration.
+  const pid_t pid = spawn({RLVSIM_BINARY, "run", slow_mission_config(), "-o", out.string(), "--output-rate", "100"}, log);
   wait_for_growth(out, pid, std::chrono::milliseconds(300));
   REQUIRE(kill(pid, SIGKILL) == 0);
   int status = 0;
@@ -176,9 +197,8 @@ TEST_CASE("SIGINT ends the run cleanly: exit code 130, rows complete up to then,
   const std::filesystem::path out = rlvsim::test::temp_dir() / "interrupted.h5";
   std::filesystem::remove(out);
   const std::string log = (rlvsim::test::temp_dir() / "interrupted.log").string();
-  // 100 Hz output: the run lasts seconds, long enough to be signalled mid-flight
-  // however fast the integration gets (at 10 Hz it ends in under a second).
-  const pid_t pid = spawn({RLVSIM_BINARY, "run", kWbrvDir + "/mission_calm.json", "-o", out.string(), "--output-rate", "100"}, log);
+  // The slow mission (slow_mission_config) at 100 Hz output: signalled mid-integration.
+  const pid_t pid = spawn({RLVSIM_BINARY, "run", slow_mission_config(), "-o", out.string(), "--output-rate", "100"}, log);
   wait_for_growth(out, pid, std::chrono::milliseconds(300));
   REQUIRE(kill(pid, SIGINT) == 0);
   int status = 0;
