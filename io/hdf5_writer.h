@@ -38,6 +38,14 @@
 // file> ...)") until h5clear -s is run. Rows appended after the last flush are
 // lost in a crash; events are written to the file at once but, like rows, are
 // only made durable by flush().
+// Known gap, measured: a process killed DURING a flush can leave a file whose
+// chunk index points past the end of file its superblock records (HDF5 1.10
+// writes the superblock, with that end, after the other metadata): reading
+// then fails with "addr overflow". 1 in 100 to 2 in 150 SIGKILLs of a 100 Hz
+// run here, with HDF5's default chunk cache and with ours alike (session 9;
+// tests/sim/reliability_run_test.cpp). Fewer flushes narrow it (the
+// recorder's events share flushes in bursts); HDF5's SWMR mode, or reserving
+// file space ahead of each flush, would be the ways to close it.
 //
 // Full disk: before a block that starts new chunks (the only writes that grow
 // the file by more than a little metadata) the writer checks the folder's free
