@@ -1,5 +1,7 @@
 #include "model/actuator.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -316,13 +318,20 @@ bool ActuatorBank::enabled_guards_read_commands(std::span<const ActuatorMode> mo
     throw std::invalid_argument("ActuatorBank::enabled_guards_read_commands: expected " + std::to_string(size()) +
                                 " modes, got " + std::to_string(modes.size()));
   }
-  for (const ActuatorMode mode : modes) {
-    for (std::size_t j = 0; j < kActuatorGuardCount; ++j) {
-      const auto guard = static_cast<ActuatorGuard>(j);
-      if (Actuator::guard_active(mode, guard) && Actuator::guard_reads_command(guard)) return true;
+  // Per mode, from guard_active and guard_reads_command once: the root
+  // functions ask at every call (25,000 a mission), for every actuator.
+  static const std::array<bool, 5> reads = [] {
+    std::array<bool, 5> r{};
+    for (std::size_t m = 0; m < r.size(); ++m) {
+      for (std::size_t j = 0; j < kActuatorGuardCount; ++j) {
+        const auto guard = static_cast<ActuatorGuard>(j);
+        r[m] = r[m] || (Actuator::guard_active(static_cast<ActuatorMode>(m), guard) && Actuator::guard_reads_command(guard));
+      }
     }
-  }
-  return false;
+    return r;
+  }();
+  static_assert(static_cast<std::size_t>(ActuatorMode::kAtLowerStop) == 4, "one entry per ActuatorMode");
+  return std::any_of(modes.begin(), modes.end(), [](ActuatorMode m) { return reads[static_cast<std::size_t>(m)]; });
 }
 
 bool ActuatorBank::event_enabled(std::span<const ActuatorMode> modes, std::size_t e) const {

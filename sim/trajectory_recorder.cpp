@@ -40,26 +40,26 @@ TrajectoryRecorder::~TrajectoryRecorder() {
   }
 }
 
-bool TrajectoryRecorder::flush_due() {
-  const auto now = std::chrono::steady_clock::now();
-  const double since_s = std::chrono::duration<double>(now - last_flush_).count();
-  if (rows_ == 1 || since_s >= flush_interval_s_ || (flush_pending_ && since_s >= kEventFlushMinIntervalS)) {
-    last_flush_ = now;
+bool TrajectoryRecorder::take_flush(bool due) {
+  if (due) {
+    last_flush_ = std::chrono::steady_clock::now();
     flush_pending_ = false;
-    return true;
   }
-  return false;
+  return due;
+}
+
+double TrajectoryRecorder::seconds_since_flush() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - last_flush_).count();
+}
+
+bool TrajectoryRecorder::flush_due() {
+  const double since_s = seconds_since_flush();
+  return take_flush(rows_ == 1 || since_s >= flush_interval_s_ || (flush_pending_ && since_s >= kEventFlushMinIntervalS));
 }
 
 bool TrajectoryRecorder::event_flush_due() {
-  const auto now = std::chrono::steady_clock::now();
-  if (std::chrono::duration<double>(now - last_flush_).count() >= kEventFlushMinIntervalS) {
-    last_flush_ = now;
-    flush_pending_ = false;
-    return true;
-  }
   flush_pending_ = true;
-  return false;
+  return take_flush(seconds_since_flush() >= kEventFlushMinIntervalS);
 }
 
 void TrajectoryRecorder::on_output(double t, std::span<const double> y) {
@@ -73,6 +73,7 @@ void TrajectoryRecorder::on_output(double t, std::span<const double> y) {
       ++rows_;
       if (flush_due()) writer_.flush();
     } catch (const std::runtime_error& e) {
+      failed_.store(true, std::memory_order_release);
       throw OutputError(e.what());
     }
     return;
@@ -102,6 +103,7 @@ void TrajectoryRecorder::on_event(const std::string& name, double t, std::span<c
       ++events_;
       if (event_flush_due()) writer_.flush();
     } catch (const std::runtime_error& e) {
+      failed_.store(true, std::memory_order_release);
       throw OutputError(e.what());
     }
     return;
@@ -206,21 +208,19 @@ void TrajectoryRecorder::rethrow_output_error() {
 void TrajectoryRecorder::finish() {
   if (finished_) return;
   finished_ = true;
+  // An event's flush still pending (kEventFlushMinIntervalS) is made now.
+  const bool pending = take_flush(flush_pending_);
   if (!threaded_) {
-    if (flush_pending_ && !failed_.load(std::memory_order_acquire)) {
-      flush_pending_ = false;
-      try {
-        writer_.flush();
-      } catch (const std::runtime_error& e) {
-        throw OutputError(e.what());
-      }
+    if (!pending || failed_.load(std::memory_order_acquire)) return;
+    try {
+      writer_.flush();
+    } catch (const std::runtime_error& e) {
+      failed_.store(true, std::memory_order_release);
+      throw OutputError(e.what());
     }
     return;
   }
-  if (flush_pending_) {
-    flush_pending_ = false;
-    add(ItemKind::kFlush, last_t_, {});
-  }
+  if (pending) add(ItemKind::kFlush, last_t_, {});
   submit();
   {
     std::lock_guard<std::mutex> lock(mutex_);

@@ -135,6 +135,10 @@ class TrajectoryRecorder : public OutputSink {
   bool flush_due();
   /// At an event: whether to flush now, or else to mark the flush pending.
   bool event_flush_due();
+  /// Returns `due`; when true the flush is taken now (the interval restarts,
+  /// nothing is pending).
+  bool take_flush(bool due);
+  double seconds_since_flush() const;  ///< [s] of wall-clock time
 
   const RecordableSystem& system_;
   TrajectoryWriter& writer_;
@@ -158,7 +162,7 @@ class TrajectoryRecorder : public OutputSink {
   std::vector<Batch> spare_;  ///< written batches, emptied, their storage kept for reuse (guarded by mutex_)
   bool closing_ = false;
   std::exception_ptr error_;   ///< the output thread's failure (guarded by mutex_)
-  std::atomic<bool> failed_{false};  ///< error_ is set
+  std::atomic<bool> failed_{false};  ///< a write failed (threaded: error_ is set)
   bool error_reported_ = false;
   bool finished_ = false;
   bool threaded_ = false;
