@@ -51,7 +51,10 @@ find_package(MPI COMPONENTS C)
 # ---- Version string: git describe, taken at every build ----------------------
 # cmake/git_version.cmake writes the header at configure time and again at
 # every build (target rlvsim_version), touching it only when the text changes.
-set(RLVSIM_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/rlvsim/version.h)
+# Every generated header lives under generated/rlvsim/, so an include names it
+# "rlvsim/..." and cannot be mistaken for a source file.
+set(RLVSIM_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+set(RLVSIM_VERSION_HEADER ${RLVSIM_GENERATED_DIR}/rlvsim/version.h)
 set(RLVSIM_VERSION_COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${RLVSIM_VERSION_HEADER}
   -DPROJECT_VERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/git_version.cmake)
 execute_process(COMMAND ${RLVSIM_VERSION_COMMAND})
@@ -66,99 +69,126 @@ set(RLVSIM_DEFAULT_DATA_DIR ${CMAKE_SOURCE_DIR}/config/wbrv)
 file(READ ${RLVSIM_DEFAULT_CONFIG_FILE} RLVSIM_DEFAULT_CONFIG_JSON)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RLVSIM_DEFAULT_CONFIG_FILE})
 configure_file(${CMAKE_SOURCE_DIR}/cmake/default_config.h.in
-  ${CMAKE_BINARY_DIR}/generated/sim/default_config.h @ONLY)
+  ${RLVSIM_GENERATED_DIR}/rlvsim/default_config.h @ONLY)
 
-# The plotting script of `rlvsim plot`, embedded so the binary runs anywhere.
-file(READ ${CMAKE_SOURCE_DIR}/app/plot_run.py RLVSIM_PLOT_SCRIPT)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/plot_run.py)
-configure_file(${CMAKE_SOURCE_DIR}/cmake/plot_script.h.in
-  ${CMAKE_BINARY_DIR}/generated/app/plot_script.h @ONLY)
-# The plotting script of `rlvsim plot CAMPAIGN.h5` (Monte Carlo campaigns), embedded likewise.
-file(READ ${CMAKE_SOURCE_DIR}/app/plot_campaign.py RLVSIM_CAMPAIGN_PLOT_SCRIPT)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/plot_campaign.py)
-configure_file(${CMAKE_SOURCE_DIR}/cmake/campaign_plot_script.h.in
-  ${CMAKE_BINARY_DIR}/generated/app/campaign_plot_script.h @ONLY)
-# The plotting script of `rlvsim compare --plot`, embedded likewise.
-if(EXISTS ${CMAKE_SOURCE_DIR}/app/plot_compare.py)
-  file(READ ${CMAKE_SOURCE_DIR}/app/plot_compare.py RLVSIM_COMPARE_PLOT_SCRIPT)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/plot_compare.py)
-  configure_file(${CMAKE_SOURCE_DIR}/cmake/compare_plot_script.h.in
-    ${CMAKE_BINARY_DIR}/generated/app/compare_plot_script.h @ONLY)
-endif()
+# The plotting scripts of `rlvsim plot` (runs and campaigns) and `rlvsim
+# compare --plot`, embedded so the binary runs anywhere.
+foreach(pair "plot_run.py;plot_script.h;RLVSIM_PLOT_SCRIPT"
+             "plot_campaign.py;campaign_plot_script.h;RLVSIM_CAMPAIGN_PLOT_SCRIPT"
+             "plot_compare.py;compare_plot_script.h;RLVSIM_COMPARE_PLOT_SCRIPT")
+  list(GET pair 0 script)
+  list(GET pair 1 header)
+  list(GET pair 2 variable)
+  file(READ ${CMAKE_SOURCE_DIR}/app/${script} ${variable})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/${script})
+  configure_file(${CMAKE_SOURCE_DIR}/cmake/${header}.in ${RLVSIM_GENERATED_DIR}/rlvsim/${header} @ONLY)
+endforeach()
+
+add_library(rlvsim_generated INTERFACE)
+target_include_directories(rlvsim_generated INTERFACE ${RLVSIM_GENERATED_DIR})
+add_dependencies(rlvsim_generated rlvsim_version)
 
 set(RLVSIM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
 
 # ---- Libraries, one per layer (dependencies point downwards) ------------------
+# Each layer exposes only its own folder: its include directory is a folder
+# of the build tree holding one link to the layer's sources, so a source can
+# include a header only of a layer it links (the compiler keeps the layering;
+# scripts/check_layering.py states the allowed edges and checks them in CI).
+# docs/architecture.md draws the graph.
+function(rlvsim_layer_includes target scope folder)
+  string(REPLACE "/" "_" tag ${folder})
+  set(root ${CMAKE_BINARY_DIR}/include/${tag})
+  get_filename_component(parent ${root}/${folder} DIRECTORY)
+  file(MAKE_DIRECTORY ${parent})
+  if(NOT EXISTS ${root}/${folder})
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${folder} ${root}/${folder} SYMBOLIC)
+  endif()
+  target_include_directories(${target} ${scope} ${root})
+endfunction()
+
+# rlvsim_layer(NAME FOLDER DEPENDS...): a static library of FOLDER/*.cpp.
+function(rlvsim_layer name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${folder}/*.cpp)
+  add_library(${name} STATIC ${sources})
+  rlvsim_layer_includes(${name} PUBLIC ${folder})
+  target_link_libraries(${name} PUBLIC ${ARGN})
+  target_compile_options(${name} PRIVATE ${RLVSIM_WARNINGS})
+endfunction()
+
 # model/   : physics, knows no integrator and no file format
 # solvers/ : integrators for any f(t, y) with events, no flight physics
-# io/      : config reader, tables from files, HDF5/CSV writers
-# sim/     : composes models, state layout, phases and events, runs a job
-file(GLOB RLVSIM_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/model/*.cpp)
-add_library(rlvsim_model STATIC ${RLVSIM_MODEL_SOURCES})
-target_include_directories(rlvsim_model PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(rlvsim_model PUBLIC Eigen3::Eigen)
-target_compile_options(rlvsim_model PRIVATE ${RLVSIM_WARNINGS})
-
-file(GLOB RLVSIM_SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solvers/*.cpp)
-add_library(rlvsim_solvers STATIC ${RLVSIM_SOLVER_SOURCES})
-target_include_directories(rlvsim_solvers PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(rlvsim_solvers PUBLIC
+# io/      : config reader, tables from files, HDF5/CSV readers and writers
+# sim/     : rooms that compose models into systems and run them
+rlvsim_layer(rlvsim_model model Eigen3::Eigen)
+rlvsim_layer(rlvsim_solvers solvers
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
   SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint Eigen3::Eigen fmt::fmt)
-target_compile_options(rlvsim_solvers PRIVATE ${RLVSIM_WARNINGS})
 # Bit for bit SUNDIALS' vector arithmetic: a * x + y must not become an FMA
 # (solvers/eigen_serial_vector_ops.h).
 set_source_files_properties(${CMAKE_SOURCE_DIR}/solvers/eigen_serial_vector_ops.cpp
   PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-
-file(GLOB RLVSIM_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/io/*.cpp)
-add_library(rlvsim_io STATIC ${RLVSIM_IO_SOURCES})
-target_include_directories(rlvsim_io PUBLIC ${CMAKE_SOURCE_DIR} ${HDF5_INCLUDE_DIRS}
-  ${CMAKE_BINARY_DIR}/generated)
-target_compile_definitions(rlvsim_io PUBLIC ${HDF5_DEFINITIONS})
-target_link_libraries(rlvsim_io PUBLIC rlvsim_model ${HDF5_LIBRARIES}
+rlvsim_layer(rlvsim_io io rlvsim_model rlvsim_generated ${HDF5_LIBRARIES}
   nlohmann_json::nlohmann_json fmt::fmt)
-target_compile_options(rlvsim_io PRIVATE ${RLVSIM_WARNINGS})
+target_include_directories(rlvsim_io PUBLIC ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(rlvsim_io PUBLIC ${HDF5_DEFINITIONS})
 
-file(GLOB RLVSIM_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.cpp)
-add_library(rlvsim_sim STATIC ${RLVSIM_SIM_SOURCES})
-add_dependencies(rlvsim_sim rlvsim_version)  # sim/job.cpp, campaign*.cpp, ascent_optimizer.cpp include it
-target_include_directories(rlvsim_sim PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(rlvsim_sim PUBLIC rlvsim_model rlvsim_solvers rlvsim_io NLopt::nlopt_cxx)
-target_compile_options(rlvsim_sim PRIVATE ${RLVSIM_WARNINGS})
-target_compile_definitions(rlvsim_sim PRIVATE
-  RLVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The rooms of sim/ (docs/architecture.md):
+# config    : the JSON sections parsed into immutable config structs
+# core      : what every flying system shares (environment, signals, rigid-body blocks)
+# generic   : the generic staged 6-DOF vehicle of the NESC cases
+# mission   : the WBRV mission, 6-DOF and point mass
+# run       : a job: config -> system -> integrator -> recorder -> file
+# campaign  : Monte Carlo dispersions, campaigns and their driver
+# reference : the point-mass steering optimiser and trajectory comparisons
+rlvsim_layer(rlvsim_sim_config sim/config rlvsim_io rlvsim_model rlvsim_solvers)
+rlvsim_layer(rlvsim_sim_core sim/core rlvsim_sim_config)
+rlvsim_layer(rlvsim_sim_generic sim/generic rlvsim_sim_core)
+rlvsim_layer(rlvsim_sim_mission sim/mission rlvsim_sim_core)
+rlvsim_layer(rlvsim_sim_run sim/run rlvsim_sim_mission rlvsim_sim_generic rlvsim_generated)
+rlvsim_layer(rlvsim_sim_campaign sim/campaign rlvsim_sim_run)
+rlvsim_layer(rlvsim_sim_reference sim/reference rlvsim_sim_mission rlvsim_generated NLopt::nlopt_cxx)
+add_library(rlvsim_sim INTERFACE)
+target_link_libraries(rlvsim_sim INTERFACE rlvsim_sim_campaign rlvsim_sim_reference)
+
+option(RLVSIM_BUILD_TESTS "Build the test suite (tests/)" ON)
+option(RLVSIM_BUILD_BENCHMARKS "Build the benchmarks (bench/)" ON)
 
 # ---- Command-line program (thin: parses arguments, calls sim/) ----------------
 file(GLOB RLVSIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
-if(RLVSIM_APP_SOURCES)
-  add_executable(rlvsim ${RLVSIM_APP_SOURCES})
-  add_dependencies(rlvsim rlvsim_version)  # app/main.cpp includes it
-  target_link_libraries(rlvsim PRIVATE rlvsim_sim CLI11::CLI11)
-  target_include_directories(rlvsim PRIVATE ${CMAKE_BINARY_DIR}/generated)
-  target_compile_options(rlvsim PRIVATE ${RLVSIM_WARNINGS})
-  if(MPI_C_FOUND)
-    target_link_libraries(rlvsim PRIVATE MPI::MPI_C)
-    target_compile_definitions(rlvsim PRIVATE RLVSIM_HAVE_MPI=1)
-  else()
-    message(STATUS "rlvsim: no MPI found (libopenmpi-dev): montecarlo runs on threads only")
-  endif()
+add_executable(rlvsim ${RLVSIM_APP_SOURCES})
+rlvsim_layer_includes(rlvsim PRIVATE app)
+target_link_libraries(rlvsim PRIVATE rlvsim_sim rlvsim_generated CLI11::CLI11)
+target_compile_options(rlvsim PRIVATE ${RLVSIM_WARNINGS})
+if(MPI_C_FOUND)
+  target_link_libraries(rlvsim PRIVATE MPI::MPI_C)
+  target_compile_definitions(rlvsim PRIVATE RLVSIM_HAVE_MPI=1)
+else()
+  message(STATUS "rlvsim: no MPI found (libopenmpi-dev): montecarlo runs on threads only")
 endif()
 
 # ---- Validation programs -------------------------------------------------------
-if(EXISTS ${CMAKE_SOURCE_DIR}/validation/nesc_compare.cpp)
-  add_executable(nesc_compare ${CMAKE_SOURCE_DIR}/validation/nesc_compare.cpp)
-  target_link_libraries(nesc_compare PRIVATE rlvsim_sim CLI11::CLI11)
-endif()
+add_executable(nesc_compare ${CMAKE_SOURCE_DIR}/validation/nesc_compare.cpp)
+target_link_libraries(nesc_compare PRIVATE rlvsim_sim CLI11::CLI11)
+
+# ---- Install: the program, the default mission's data and the plot scripts -------
+include(GNUInstallDirs)
+install(TARGETS rlvsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/config/wbrv DESTINATION ${CMAKE_INSTALL_DATADIR}/rlvsim/config)
+install(FILES ${CMAKE_SOURCE_DIR}/app/plot_run.py ${CMAKE_SOURCE_DIR}/app/plot_campaign.py
+  ${CMAKE_SOURCE_DIR}/app/plot_compare.py DESTINATION ${CMAKE_INSTALL_DATADIR}/rlvsim/scripts)
 
 # ---- Benchmarks (not part of the test suite) -----------------------------------
-file(GLOB RLVSIM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
-foreach(src ${RLVSIM_BENCH_SOURCES})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE rlvsim_sim CLI11::CLI11)
-  target_compile_definitions(${name} PRIVATE RLVSIM_SOURCE_DIR_BENCH="${CMAKE_SOURCE_DIR}")
-endforeach()
+if(RLVSIM_BUILD_BENCHMARKS)
+  file(GLOB RLVSIM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+  foreach(src ${RLVSIM_BENCH_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    rlvsim_layer_includes(${name} PRIVATE bench)
+    target_link_libraries(${name} PRIVATE rlvsim_sim CLI11::CLI11)
+    target_compile_definitions(${name} PRIVATE RLVSIM_SOURCE_DIR_BENCH="${CMAKE_SOURCE_DIR}")
+  endforeach()
+endif()
 
 # ---- Fuzz targets (RLVSIM_FUZZ; not part of the test suite) ----------------------
 if(RLVSIM_FUZZ)
@@ -169,23 +199,30 @@ if(RLVSIM_FUZZ)
 endif()
 
 # ---- Tests: one doctest executable per test file, mirrored tree -----------------
-enable_testing()
-add_library(rlvsim_doctest_main STATIC ${CMAKE_SOURCE_DIR}/tests/doctest_main.cpp)
-target_link_libraries(rlvsim_doctest_main PUBLIC doctest::doctest)
-target_include_directories(rlvsim_doctest_main PRIVATE ${CMAKE_SOURCE_DIR})
-file(GLOB_RECURSE RLVSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
-foreach(src ${RLVSIM_TEST_SOURCES})
-  get_filename_component(name ${src} NAME_WE)
-  get_filename_component(dir ${src} DIRECTORY)
-  get_filename_component(group ${dir} NAME)
-  set(target ${group}_${name})
-  add_executable(${target} ${src})
-  target_link_libraries(${target} PRIVATE rlvsim_sim rlvsim_doctest_main)
-  target_compile_definitions(${target} PRIVATE
-    RLVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    RLVSIM_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
-    RLVSIM_BINARY="${CMAKE_BINARY_DIR}/rlvsim")
-  add_test(NAME ${target} COMMAND ${target} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  # 77: a test case skipped because ../shared is absent (tests/shared_data.h).
-  set_tests_properties(${target} PROPERTIES SKIP_RETURN_CODE 77)
-endforeach()
+# Target name: the path under tests/ with / as _ (tests/sim/run/job_errors_test.cpp
+# is sim_run_job_errors_test). Labels (ctest -L): unit (seconds, the inner
+# loop), mission (whole flights), process (the rlvsim program as a process),
+# validation (NESC check cases); tests/labels.cmake assigns them.
+if(RLVSIM_BUILD_TESTS)
+  enable_testing()
+  include(${CMAKE_SOURCE_DIR}/tests/labels.cmake)
+  add_library(rlvsim_doctest_main STATIC ${CMAKE_SOURCE_DIR}/tests/doctest_main.cpp)
+  target_link_libraries(rlvsim_doctest_main PUBLIC doctest::doctest)
+  rlvsim_layer_includes(rlvsim_doctest_main PUBLIC tests)
+  file(GLOB_RECURSE RLVSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
+  foreach(src ${RLVSIM_TEST_SOURCES})
+    file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR}/tests ${src})
+    string(REGEX REPLACE "\\.cpp$" "" rel ${rel})
+    string(REPLACE "/" "_" target ${rel})
+    add_executable(${target} ${src})
+    target_link_libraries(${target} PRIVATE rlvsim_sim rlvsim_doctest_main)
+    target_compile_definitions(${target} PRIVATE
+      RLVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+      RLVSIM_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+      RLVSIM_BINARY="${CMAKE_BINARY_DIR}/rlvsim")
+    add_test(NAME ${target} COMMAND ${target} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    rlvsim_test_label(${target} label timeout)
+    # 77: a test case skipped because ../shared is absent (tests/shared_data.h).
+    set_tests_properties(${target} PROPERTIES SKIP_RETURN_CODE 77 LABELS ${label} TIMEOUT ${timeout})
+  endforeach()
+endif()

@@ -1,6 +1,6 @@
 #pragma once
 // MPI for `rlvsim montecarlo` only: the CampaignTransport of
-// sim/campaign_driver.h over MPI_COMM_WORLD (OpenMPI, libopenmpi-dev).
+// sim/campaign/campaign_driver.h over MPI_COMM_WORLD (OpenMPI, libopenmpi-dev).
 //
 // When MPI is used. MPI is initialised only by the montecarlo command, and
 // only when an MPI launcher started the process: mpirun/mpiexec (OpenMPI:
@@ -26,7 +26,7 @@
 
 #include <memory>
 
-#include "sim/campaign_driver.h"
+#include "sim/campaign/campaign_driver.h"
 
 namespace rlvsim::app {
 

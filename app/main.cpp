@@ -35,21 +35,21 @@
 #include "app/optimize_command.h"
 #include "io/config_reader.h"
 #include "io/csv_export.h"
-#include "app/campaign_plot_script.h"
-#include "app/compare_plot_script.h"
-#include "app/plot_script.h"
+#include "rlvsim/campaign_plot_script.h"
+#include "rlvsim/compare_plot_script.h"
+#include "rlvsim/plot_script.h"
 #include "io/campaign_reader.h"
 #include "io/campaign_report.h"
-#include "sim/campaign_file.h"
+#include "sim/campaign/campaign_file.h"
 #include "io/hdf5_reader.h"
 #include "io/run_report.h"
 #include "rlvsim/version.h"
-#include "sim/default_config.h"
-#include "sim/job.h"
-#include "sim/signal_selection.h"
-#include "sim/sim_config.h"
-#include "sim/six_dof_system.h"
-#include "sim/trajectory_comparison.h"
+#include "rlvsim/default_config.h"
+#include "sim/run/job.h"
+#include "sim/run/signal_selection.h"
+#include "sim/config/sim_config.h"
+#include "sim/generic/six_dof_system.h"
+#include "sim/reference/trajectory_comparison.h"
 
 namespace {
 
@@ -108,7 +108,7 @@ int command_plot(const char* script_text, const std::vector<std::string>& args) 
   return 0;
 }
 
-/// rlvsim compare: deviations of RUN from REFERENCE (sim/trajectory_comparison.h).
+/// rlvsim compare: deviations of RUN from REFERENCE (sim/reference/trajectory_comparison.h).
 int command_compare(const std::string& run, const std::string& reference, std::string md, std::string json,
                     const std::string& plot_dir) {
   rlvsim::TrajectoryComparison c;
@@ -289,7 +289,7 @@ int main(int argc, char** argv) {
   }
   if (*plot && rlvsim::is_campaign_file(plot_input)) {
     if (plot_kept.empty()) return command_plot(rlvsim::kCampaignPlotScript, {plot_input, plot_dir});
-    // A kept trajectory of the campaign, copied out into a run file (sim/campaign_file.h).
+    // A kept trajectory of the campaign, copied out into a run file (sim/campaign/campaign_file.h).
     const std::filesystem::path tmp = std::filesystem::temp_directory_path() /
                                       ("rlvsim_kept_" + std::to_string(getpid()) + "_" + plot_kept + ".h5");
     try {

@@ -18,10 +18,10 @@
 #include "app/campaign_mpi.h"
 #include "io/campaign_report.h"
 #include "io/config_reader.h"
-#include "sim/campaign.h"
-#include "sim/campaign_driver.h"
-#include "sim/default_config.h"
-#include "sim/job.h"
+#include "sim/campaign/campaign.h"
+#include "sim/campaign/campaign_driver.h"
+#include "rlvsim/default_config.h"
+#include "sim/run/job.h"
 
 namespace rlvsim::app {
 

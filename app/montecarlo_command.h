@@ -1,11 +1,11 @@
 #pragma once
 // rlvsim montecarlo [CONFIG] [-n N] [-j THREADS] [-o CAMPAIGN.h5] [--dispersion FILE] [--dynamics D]
 //                   [--resume] [--keep N] [--limits FILE]
-// A Monte Carlo dispersion campaign (sim/campaign.h): N runs of the mission
+// A Monte Carlo dispersion campaign (sim/campaign/campaign.h): N runs of the mission
 // config with the inputs of the dispersion spec, on a pool of threads (and on
 // MPI ranks under mpirun, app/campaign_mpi.h), into one HDF5 table of one row
-// per run, written as the runs finish (sim/campaign_driver.h,
-// sim/campaign_file.h). The spec is the "dispersion" section of FILE, else of
+// per run, written as the runs finish (sim/campaign/campaign_driver.h,
+// sim/campaign/campaign_file.h). The spec is the "dispersion" section of FILE, else of
 // CONFIG; with neither CONFIG nor FILE, the embedded default mission with
 // config/wbrv/dispersion.json. A progress line on stderr shows runs done,
 // failures and the time left.

@@ -7,10 +7,10 @@
 #include <fmt/format.h>
 
 #include "io/config_reader.h"
-#include "sim/ascent_optimizer.h"
-#include "sim/default_config.h"
-#include "sim/job.h"
-#include "sim/sim_config.h"
+#include "sim/reference/ascent_optimizer.h"
+#include "rlvsim/default_config.h"
+#include "sim/run/job.h"
+#include "sim/config/sim_config.h"
 
 namespace rlvsim::app {
 

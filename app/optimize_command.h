@@ -1,7 +1,7 @@
 #pragma once
 // rlvsim optimize [CONFIG] [-o STEERING.json] [--reference REF.h5] [--max-evaluations N]
 // The ascent steering for maximum burn-out Mach by point-mass trajectory
-// optimisation (sim/ascent_optimizer.h): writes STEERING.json (an
+// optimisation (sim/reference/ascent_optimizer.h): writes STEERING.json (an
 // ascent_guidance section with the optimisation record) and STEERING.csv
 // (the table the 6-DOF mission reads), then flies the whole mission in point
 // mass with it and writes that reference trajectory as HDF5.

@@ -3,7 +3,7 @@
 
     plot_campaign.py CAMPAIGN.h5 OUTDIR
 
-Writes, from the complete runs (layout in sim/campaign_file.h):
+Writes, from the complete runs (layout in sim/campaign/campaign_file.h):
   campaign_footprint.png   touch-down points and the 3-sigma covariance
                            ellipse over the nominal ground track (left: the
                            whole flight with the booster impacts; right: the

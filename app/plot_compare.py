@@ -11,7 +11,7 @@ Figures (PNG, in OUTDIR):
   flight_path_angle_vs_time    flight-path angle of both
   ascent_deviation_vs_time     run minus reference up to the earlier apogee,
                                reference interpolated at the run's times (the
-                               alignment of sim/trajectory_comparison.h)
+                               alignment of sim/reference/trajectory_comparison.h)
 
 Uses Debian's python3-matplotlib, python3-h5py and python3-numpy. The files
 have been checked by `rlvsim compare` before this runs (it needs time,
@@ -46,7 +46,7 @@ class Track:
             self.h = traj["altitude"][()]
             self.speed = np.linalg.norm(traj["velocity_ned"][()], axis=1)
             # Below 1 m/s (on the pad, at lift-off) v has no direction: no flight-path angle drawn,
-            # as in the comparison itself (sim/trajectory_comparison.h).
+            # as in the comparison itself (sim/reference/trajectory_comparison.h).
             self.gamma = np.where(self.speed >= MIN_SPEED_FOR_GAMMA, traj["flight_path_angle"][()], np.nan)
             self.downrange = traj["downrange"][()]
             self.events = {}

@@ -44,7 +44,7 @@
 
 #include "bench/bench_shell.h"
 #include "io/config_reader.h"
-#include "sim/campaign.h"
+#include "sim/campaign/campaign.h"
 
 namespace {
 

@@ -20,8 +20,8 @@
 #include <nlohmann/json.hpp>
 
 #include "io/config_reader.h"
-#include "sim/sim_config.h"
-#include "sim/six_dof_system.h"
+#include "sim/config/sim_config.h"
+#include "sim/generic/six_dof_system.h"
 #include "solvers/integrator.h"
 
 namespace {

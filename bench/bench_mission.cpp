@@ -33,7 +33,7 @@
 //     on the output thread; and again with the rows on the integrating
 //     thread) against the same job's parse + models + integration into the
 //     null sink; with every signal and with the kinematic ones
-//     (/output/signals "kinematic", sim/signal_selection.h).
+//     (/output/signals "kinematic", sim/run/signal_selection.h).
 //
 // --quick: one run per setting, no RK4 1 ms / Euler, which take minutes.
 // --only NAME: the settings whose label contains NAME (repeatable; "rhs",
@@ -57,8 +57,8 @@
 
 #include "bench/bench_shell.h"
 #include "model/ellipsoid.h"
-#include "sim/job.h"
-#include "sim/sim_config.h"
+#include "sim/run/job.h"
+#include "sim/config/sim_config.h"
 #include "solvers/integrator.h"
 
 namespace {
@@ -160,7 +160,7 @@ rlvsim::SimConfig configure(const rlvsim::SimConfig& base, const Setting& s, boo
   if (reference) {
     // The models' own absolute tolerances (not the config's), and on the
     // rigid-body blocks 100 times tighter than their defaults
-    // (sim/rigid_body_blocks.h), so that they do not cap the reference's accuracy.
+    // (sim/core/rigid_body_blocks.h), so that they do not cap the reference's accuracy.
     c.absolute_tolerance.clear();
     c.absolute_tolerance["position_eci"] = 1e-6;
     c.absolute_tolerance["velocity_eci"] = 1e-8;
@@ -186,7 +186,7 @@ RunOutcome run_once(const rlvsim::SimConfig& c) {
   o.t_end = r.t_end;
   const auto b = system->layout().block("position_eci");
   const Eigen::Vector3d r_eci(y[b.offset], y[b.offset + 1], y[b.offset + 2]);
-  // ECI = ECEF at t = 0 (sim/mission_system.cpp initial_state).
+  // ECI = ECEF at t = 0 (sim/mission/mission_system.cpp initial_state).
   o.r_ecef_end = rlvsim::Ellipsoid::C_ecef_from_eci(c.earth.rotation_rate_rad_s * r.t_end) * r_eci;
   return o;
 }
@@ -417,7 +417,7 @@ int main(int argc, char** argv) {
   if (selected(only, "output")) {
     // The whole job as `rlvsim run` does it, at 100 Hz output, against parse +
     // models + integration into the null sink: every signal, and the
-    // kinematic ones (/output/signals, sim/signal_selection.h), each with the
+    // kinematic ones (/output/signals, sim/run/signal_selection.h), each with the
     // rows on the output thread and on the integrating thread.
     const std::string h5 = (std::filesystem::temp_directory_path() / "bench_mission_output.h5").string();
     const std::vector<std::string> selections = {"all", "kinematic"};

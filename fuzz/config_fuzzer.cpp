@@ -30,8 +30,8 @@
 #include <nlohmann/json.hpp>
 
 #include "io/config_reader.h"
-#include "sim/job.h"
-#include "sim/sim_config.h"
+#include "sim/run/job.h"
+#include "sim/config/sim_config.h"
 
 namespace {
 

@@ -1,9 +1,9 @@
 #pragma once
 // Reads a Monte Carlo campaign file (root attribute rlvsim_file_format =
-// "rlvsim campaign v1"; layout in sim/campaign_file.h): its root attributes,
+// "rlvsim campaign v1"; layout in sim/campaign/campaign_file.h): its root attributes,
 // the per-run datasets under /runs and the names of the kept trajectories
 // under /trajectories. Used by `rlvsim report` (io/campaign_report.h) and by
-// --resume (sim/campaign_file.h), which reads through the hid_t helpers below
+// --resume (sim/campaign/campaign_file.h), which reads through the hid_t helpers below
 // on its own read-write handle.
 //
 // Errors: a missing file, a file that is not HDF5 or not a campaign file

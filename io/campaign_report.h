@@ -1,6 +1,6 @@
 #pragma once
 // The report of a Monte Carlo campaign file (`rlvsim report CAMPAIGN.h5`;
-// layout in sim/campaign_file.h), computed from the file alone:
+// layout in sim/campaign/campaign_file.h), computed from the file alone:
 //   - the campaign: status, runs complete / failed / not run, seed, version;
 //   - each dispersed input: sample mean and standard deviation;
 //   - each output (/runs/<output>, complete runs only): count, mean, standard

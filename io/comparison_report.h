@@ -2,7 +2,7 @@
 // The result of comparing a run with a reference trajectory (`rlvsim compare
 // RUN.h5 REFERENCE.h5`) and its three presentations: a plain-text table for a
 // terminal, Markdown and JSON. The numbers are computed by
-// compare_trajectories() (sim/trajectory_comparison.h), which documents the
+// compare_trajectories() (sim/reference/trajectory_comparison.h), which documents the
 // alignment; this file only holds and formats them.
 //
 // Sign convention: every deviation is RUN minus REFERENCE, at aligned points.

@@ -43,7 +43,7 @@
 // writes the superblock, with that end, after the other metadata): reading
 // then fails with "addr overflow". 1 in 100 to 2 in 150 SIGKILLs of a 100 Hz
 // run here, with HDF5's default chunk cache and with ours alike (session 9;
-// tests/sim/reliability_run_test.cpp). Fewer flushes narrow it (the
+// tests/sim/run/reliability_run_test.cpp). Fewer flushes narrow it (the
 // recorder's events share flushes in bursts); HDF5's SWMR mode, or reserving
 // file space ahead of each flush, would be the ways to close it.
 //

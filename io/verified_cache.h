@@ -7,7 +7,7 @@
 // same time); at most max_size units of input (the caller's unit: bytes,
 // values) are held, and storing beyond that empties the cache first.
 // Used for the parsed CSV files (io/csv_table.cpp) and the long tables built
-// from their columns (sim/aero_config.cpp).
+// from their columns (sim/config/aero_config.cpp).
 
 #include <cstddef>
 #include <map>

@@ -15,7 +15,7 @@
 //                       deflection of the SITVC)
 //   delta_dot  [rad/s]  deflection rate
 // Parameters: ActuatorParameters below (config keys and valid ranges in
-// sim/actuator_config.h).
+// sim/config/actuator_config.h).
 // Input: command u [rad], the autopilot's deflection command (a pure function
 // of the vehicle state; it must be continuous in time between events, see
 // "Discontinuous commands" below).

@@ -51,7 +51,7 @@
 // have passed since lift-off (kTimeSinceLiftoff).
 //
 // Uncertainty (dispersions; AscentAeroUncertainty, config key "uncertainty"
-// of the stack aero, sim/aero_config.h), C -> scale C + offset
+// of the stack aero, sim/config/aero_config.h), C -> scale C + offset
 // (model/aero_uncertainty.h) for
 //   CA  axial force coefficient          CN  normal force coefficient CN_alpha (alpha - alpha0)
 //   CS  side force coefficient CS_beta beta   Cm  the pitching couple Cm0

@@ -38,7 +38,7 @@
 // C_body_from_launch_ned, C_body_from_eci_cmd.
 //
 // Parameters (AscentGuidanceParameters, config /ascent_guidance, see
-// sim/gnc_config.h): schedule; vertical_rise_end [s or m], finite (WBRV:
+// sim/config/gnc_config.h): schedule; vertical_rise_end [s or m], finite (WBRV:
 // 6 s); three 1-D tables pitch_rad, yaw_rad, roll_rad against x [rad].
 //
 // Assumptions and limits: the angles are interpolated as numbers, each on its

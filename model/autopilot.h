@@ -26,7 +26,7 @@
 // the body axes at the CM, [roll, pitch, yaw].
 //
 // Parameters (AutopilotParameters, config /autopilot/ascent or /descent, see
-// sim/gnc_config.h): six 1-D tables against q [Pa]: attitude gains K_att
+// sim/config/gnc_config.h): six 1-D tables against q [Pa]: attitude gains K_att
 // [N m/rad] and rate gains K_rate [N m s/rad], per axis, each >= 0 at every
 // breakpoint (checked). A PD design for natural frequency w_n and damping zeta
 // on an axis of inertia I gives K_att = I w_n^2, K_rate = 2 zeta w_n I.

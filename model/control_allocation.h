@@ -94,7 +94,7 @@
 // E delta + T_rcs) and unallocated moments [N m]; the blend weights; margins.
 //
 // Parameters (ControlAllocationParameters, config /control_allocation, see
-// sim/gnc_config.h): limits [rad] > 0: fins, SITVC, body flap (paper: 20 deg),
+// sim/config/gnc_config.h): limits [rad] > 0: fins, SITVC, body flap (paper: 20 deg),
 // elevons (paper: 30 deg), outer-elevon roll share (<= elevon limit), rudders;
 // fin layout (plus or cross);
 // speed-brake fraction f_sb in (0, 1] (paper: 2/3); RCS torque limits [N m]

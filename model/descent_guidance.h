@@ -64,7 +64,7 @@
 // error, limit factor) for logging.
 //
 // Parameters (DescentGuidanceParameters, config /descent_guidance, see
-// sim/gnc_config.h; defaults are representative, not from the paper): the
+// sim/config/gnc_config.h; defaults are representative, not from the paper): the
 // alpha(Mach) table [rad]; target latitude and longitude [rad]; R_E [m]; g0
 // [m/s^2]; mu_max (0, pi/2) [rad]; k_psi >= 0 [-]; mu_H,max [rad]; dpsi_db > 0
 // [rad]; n_max > 0 [-], f_n in [0, 1); qdot_max > 0 [W/m^2], f_q in [0, 1);

@@ -11,7 +11,7 @@
 //
 // Inputs: true Mach [-], alpha [rad], beta [rad], dynamic pressure [Pa] (as
 // from model/air_data.h) and t [s] for the noise. Output: FadsMeasurement.
-// Parameters (FadsParameters, config /fads/..., see sim/navigation_config.h):
+// Parameters (FadsParameters, config /fads/..., see sim/config/navigation_config.h):
 // per quantity bias b [unit of x], scale factor s > -1 [-] (fractional error,
 // 0 = perfect), noise standard deviation sigma >= 0 [unit of x]; the noise
 // generator (required if any sigma > 0).

@@ -25,7 +25,7 @@
 // Outputs (InsOutput): sensed omega_body, specific_force_body, q_eci_to_body
 // (normalised) and euler_ned [roll, pitch, yaw].
 //
-// Parameters (InsParameters, config /ins/..., see sim/navigation_config.h):
+// Parameters (InsParameters, config /ins/..., see sim/config/navigation_config.h):
 // per axis natural frequency wn > 0 [rad/s], damping zeta > 0 [-], bias, scale
 // factor s > -1 (fractional error, 0 = perfect), noise standard deviation >= 0;
 // lag time constant tau > 0 [s] (optional: absent means no lag and no state);

@@ -27,7 +27,7 @@
 // time, dm/dt for mass): dI/dt and dr_cm/dt for the variable-mass terms.
 //
 // Dispersions and the burn rate (MassPropertiesParameters, config keys in
-// sim/propulsion_config.h):
+// sim/config/propulsion_config.h):
 //   cg_offset_body_m  [m] added to the tabulated CM at every key (body axes)
 //   inertia_scale     [-] multiplies the whole tensor (all six components, so
 //                     it stays physical) and dI/dt
@@ -43,7 +43,7 @@
 // Outputs (MassPropertiesState): mass [kg], CM [m], inertia [kg m^2] and its
 // inverse [1/(kg m^2)] (RigidBodyInertia).
 //
-// Parameters (MassPropertiesParameters, config: sim/propulsion_config.h):
+// Parameters (MassPropertiesParameters, config: sim/config/propulsion_config.h):
 //   table   the rows (MassPropertiesTable)
 //   key     kTime (default) or kMass
 //   edge    outside the key's range: kClamp (hold the end row, default) or

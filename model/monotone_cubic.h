@@ -7,7 +7,7 @@
 // sign, 0 where they differ or one is 0; one-sided secants at the ends. Beyond
 // the first and last knot the end values are held.
 // Used for the steering profiles of the trajectory optimiser
-// (sim/ascent_optimizer.h): a smooth pitch programme through a few knots.
+// (sim/reference/ascent_optimizer.h): a smooth pitch programme through a few knots.
 
 #include <vector>
 

@@ -69,7 +69,7 @@
 // Outputs (SolidMotorOutput): forces [N] and moments about the CM [N m] in
 // body axes, thrust magnitudes, mass flows [kg/s] and remaining masses [kg].
 //
-// Parameters (SolidMotorParameters, config: sim/propulsion_config.h):
+// Parameters (SolidMotorParameters, config: sim/config/propulsion_config.h):
 //   table                  columns against burn_time_s (see SolidMotorTable)
 //   nozzle_exit_area_m2    [m^2] A_e >= 0
 //   nozzle_exit_body_m     [m] nozzle exit centre (station x and lateral offset y, z)

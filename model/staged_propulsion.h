@@ -25,10 +25,10 @@
 //               in the fuel fraction. Ignition mass = the table's largest
 //               mass, burnout mass = its smallest.
 //   inertia rate dI/dt = (dI/dm) dm/dt from the same table (for the
-//               variable-mass term of the angular equation, sim/six_dof_system.h).
+//               variable-mass term of the angular equation, sim/generic/six_dof_system.h).
 //
 // Parameters (StagedPropulsionParameters, config /vehicle/staged_propulsion,
-// sim/sim_config.h), SI units:
+// sim/config/sim_config.h), SI units:
 //   isp_reference_gravity_m_s2 > 0     g0 in mdot = T / (Isp g0)
 //   stages[k]: name; thrust_N > 0; isp_s > 0; mass properties (key mass, at
 //     least 2 rows); mrc_body_m, the aerodynamic moment reference centre of

@@ -7,7 +7,7 @@
 // mid-run (Basilisk's dynParamManager habit). Nothing else in the code
 // hard-codes an index.
 //
-// Standard block names of the rigid-body core (see sim/state_blocks.h):
+// Standard block names of the rigid-body core (declared in sim/core/rigid_body_blocks.h):
 //   position_eci   [m]      3   r_eci
 //   velocity_eci   [m/s]    3   v_eci (inertial velocity)
 //   q_eci_to_body  [-]      4   scalar-first quaternion, body attitude w.r.t. ECI

@@ -25,7 +25,7 @@
 // Outputs: AeroLoads (F_body [N], M_cm_body [N m]).
 //
 // Parameters (TabulatedRocketAeroParameters; config /vehicle/aero with model
-// "tabulated", sim/sim_config.h):
+// "tabulated", sim/config/sim_config.h):
 //   reference_area_m2 > 0, reference_span_m > 0, reference_chord_m > 0
 //   one Table per coefficient (CD, CL, CY, Cl, Cm, Cn), 1-D, whose axis name
 //   is the variable: "alpha_rad", "beta_rad", "total_alpha_rad" or "mach";

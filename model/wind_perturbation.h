@@ -8,7 +8,7 @@
 // table's knots (model/monotone_cubic.h: C1, never below the knot values'
 // range between two knots, so sigma >= 0; the end values are held beyond the
 // table). a_c,m are standard-normal amplitudes, drawn by the campaign
-// (sim/dispersion.h), 2K+1 per component. The basis is a truncated Fourier
+// (sim/campaign/dispersion.h), 2K+1 per component. The basis is a truncated Fourier
 // series of a stationary squared-exponential correlation
 // rho(dh) = exp(-dh^2 / (2 L^2)) on the period P = (h_max - h_min) + 4 L,
 // with x = h - h_min and omega_j = 2 pi j / P:
@@ -28,7 +28,7 @@
 //
 // Inputs: geometric altitude h [m]. Output: [dv_north, dv_east] [m/s].
 // Parameters (WindPerturbationParameters; config /wind/perturbation,
-// sim/wind_config.h): the sigma knots, L [m] > 0, the two amplitude vectors
+// sim/config/wind_config.h): the sigma knots, L [m] > 0, the two amplitude vectors
 // (same odd length >= 1).
 // Pure: evaluate() is const, allocation-free and depends only on h.
 

@@ -49,10 +49,10 @@
 //   Clp, Clr, Cnp, Cnr             (mach)
 //   Cmq                            (mach, alpha_rad)
 // Unit conversion from the data files (degrees) is done by the config parser
-// (sim/aero_config.h), so everything inside the model is SI and radians.
+// (sim/config/aero_config.h), so everything inside the model is SI and radians.
 //
 // Uncertainty (dispersions; WingedBodyAeroUncertainty, config key
-// "uncertainty", sim/aero_config.h): each total coefficient C of CL, CD, CS,
+// "uncertainty", sim/config/aero_config.h): each total coefficient C of CL, CD, CS,
 // Cl, Cm, Cn becomes scale_C C + offset_C (model/aero_uncertainty.h), C being
 // the whole build-up above including its rate terms. The derivatives the
 // model reports (pitch_control_slopes, surface_effectiveness) are those of the

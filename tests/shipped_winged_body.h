@@ -9,7 +9,7 @@
 
 #include "io/config_reader.h"
 #include "model/winged_body_aero.h"
-#include "sim/aero_config.h"
+#include "sim/config/aero_config.h"
 
 namespace rlvsim::test {
 

@@ -26,7 +26,7 @@
 #include <CLI/CLI.hpp>
 
 #include "io/hdf5_reader.h"
-#include "sim/nesc_comparison.h"
+#include "sim/reference/nesc_comparison.h"
 
 namespace {
 

@@ -4,7 +4,7 @@
 //     campaign file of -j 1 bit for bit (every /runs dataset but wall times)
 //     on an uneven campaign (5 runs), the MPI ones record 2 ranks, and each
 //     rank did at least one run, the two adding up to 5 (runs are dealt on
-//     demand, rank r starting with run position r: sim/campaign_driver.h);
+//     demand, rank r starting with run position r: sim/campaign/campaign_driver.h);
 //   - a campaign killed with SIGKILL after two runs leaves a file whose
 //     finished rows are readable, and --resume completes it to the file of an
 //     uninterrupted run, bit for bit;
@@ -12,7 +12,7 @@
 //   - `rlvsim report` recognises the campaign file and prints the statistics,
 //     the footprint and the limits; `rlvsim plot` draws its figures.
 // Truth: every row is a function of (config, spec, index) alone
-// (sim/campaign_driver.h), so equality is exact.
+// (sim/campaign/campaign_driver.h), so equality is exact.
 // mpirun: OpenMPI's, from openmpi-bin (scripts/setup.sh); as root it needs
 // --allow-run-as-root. Without mpirun the MPI test fails, saying so.
 // Sanitizer builds (scripts/run_sanitize.sh): OpenMPI never frees about

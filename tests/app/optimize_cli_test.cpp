@@ -35,7 +35,7 @@ TEST_CASE("optimize writes the steering JSON and CSV and the point-mass referenc
   const std::string json = (kTmp / "steer.json").string();
   const std::string ref = (kTmp / "steer_ref.h5").string();
   // Two flights from the shipped (already optimised) steering: a smoke run of
-  // the whole command, not a convergence test (tests/sim/ascent_optimizer_test.cpp).
+  // the whole command, not a convergence test (tests/sim/reference/ascent_optimizer_test.cpp).
   const Result r = sh("optimize " + kMission + " -o " + json + " --reference " + ref + " --max-evaluations 2");
   INFO(r.output);
   CHECK((r.exit_code == 0 || r.exit_code == 1));  // 1: limits not met after two flights

@@ -1,6 +1,6 @@
 // Validates the aerodynamic dispersions (model/aero_uncertainty.h) of the
 // winged body (model/winged_body_aero.h) and of the ascent stack
-// (model/ascent_aero.h), and their config keys (sim/aero_config.h).
+// (model/ascent_aero.h), and their config keys (sim/config/aero_config.h).
 //
 // Truth:
 //  1. The definition C -> scale C + offset applied to the nominal model's own
@@ -27,7 +27,7 @@
 #include "io/config_reader.h"
 #include "model/ascent_aero.h"
 #include "model/winged_body_aero.h"
-#include "sim/aero_config.h"
+#include "sim/config/aero_config.h"
 #include "tests/shipped_winged_body.h"
 
 namespace rlvsim {

@@ -27,7 +27,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/config_reader.h"
-#include "sim/aero_config.h"
+#include "sim/config/aero_config.h"
 
 namespace rlvsim {
 namespace {

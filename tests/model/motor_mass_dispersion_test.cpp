@@ -1,7 +1,7 @@
 // Validates the motor and mass-properties dispersions: the thrust and
 // burn-rate scales of SolidMotor (model/solid_motor.h) and the CG offset,
 // inertia scale and time scale of MassProperties (model/mass_properties.h),
-// with their config keys (sim/propulsion_config.h).
+// with their config keys (sim/config/propulsion_config.h).
 //
 // Truth: a synthetic motor whose integrals are known by hand (a trapezoid of
 // thrust: 0 -> 1000 N in 2 s, 1000 N to 8 s, -> 0 N at 10 s: I0 = 8000 N s;
@@ -19,7 +19,7 @@
 #include "io/config_reader.h"
 #include "model/mass_properties.h"
 #include "model/solid_motor.h"
-#include "sim/propulsion_config.h"
+#include "sim/config/propulsion_config.h"
 
 namespace rlvsim {
 namespace {

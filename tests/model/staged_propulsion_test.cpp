@@ -21,7 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/config_reader.h"
-#include "sim/propulsion_config.h"
+#include "sim/config/propulsion_config.h"
 
 namespace rlvsim {
 namespace {

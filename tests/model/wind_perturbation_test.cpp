@@ -33,8 +33,8 @@
 #include "io/csv_table.h"
 #include "model/wind.h"
 #include "model/wind_perturbation.h"
-#include "sim/environment_factory.h"
-#include "sim/sim_config.h"
+#include "sim/core/environment_factory.h"
+#include "sim/config/sim_config.h"
 
 namespace rlvsim {
 namespace {

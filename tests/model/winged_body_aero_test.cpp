@@ -36,7 +36,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/config_reader.h"
-#include "sim/aero_config.h"
+#include "sim/config/aero_config.h"
 #include "tests/shared_data.h"
 #include "tests/shipped_winged_body.h"
 

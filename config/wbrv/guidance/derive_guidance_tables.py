@@ -188,7 +188,7 @@ def main():
                 f"# launch due east from 13.72 N, 80.23 E; vertical rise to {VERTICAL_RISE_END_S:g} s, gravity-turn-like pitch-over;\n"
                 f"#   rows after burn-out ({', '.join(f'{t:g}' for t in COAST_KNOT_TIMES_S)} s) follow the flight-path angle of the check\n"
                 "#   flight (zero alpha in the coast to separation); the table holds its last row beyond 120 s\n"
-                "# units: time_s [s] since lift-off; pitch_deg, yaw_deg, roll_deg [deg] (read as radians by sim/gnc_config.cpp)\n"
+                "# units: time_s [s] since lift-off; pitch_deg, yaw_deg, roll_deg [deg] (read as radians by sim/config/gnc_config.cpp)\n"
                 + check + "\n"
                 "#   12.75 t stack, HS9-class synthetic thrust (../shared/vehicle-data/booster), assumed drag area, no lift\n")
         w = csv.writer(f, lineterminator="\n")
@@ -202,7 +202,7 @@ def main():
                 "# shape from the paper (section 4, fig. 7: alpha rises to ~29 deg in the descent; section 3.8: rudders\n"
                 "#   effective below alpha 10 deg, late in the flight): 29 deg from Mach 5 up, a ramp down through the\n"
                 "#   speed-brake window (Mach 3 .. 1.2) to 8 deg subsonic; held constant beyond both ends\n"
-                "# units: mach [-]; alpha_deg [deg] (read as radians by sim/gnc_config.cpp)\n")
+                "# units: mach [-]; alpha_deg [deg] (read as radians by sim/config/gnc_config.cpp)\n")
         w = csv.writer(f, lineterminator="\n")
         w.writerow(["mach", "alpha_deg"])
         for m, a in ALPHA_KNOTS:

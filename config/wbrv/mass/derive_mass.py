@@ -212,7 +212,7 @@ WINGED_BODY = [
     # entry CG lies at ~0.646 L, 2.5 cm ahead of the aero moment reference point
     # (0.65 L, config/wbrv/aero): with the CG further forward the Shuttle-derived
     # tables cannot trim alpha 25-30 deg at Mach 2-5 within the body-flap and
-    # elevon travel (found in the mission integration, sim/mission_system.cpp).
+    # elevon travel (found in the mission integration, sim/mission/mission_system.cpp).
     ("avionics bay (point)", point(80.0, [-4.2, 0.0, 0.0])),
     ("batteries and RCS (point)", point(120.0, [-5.3, 0.0, 0.10])),
     ("aft bulkhead and base heat shield (disk)", disk_x(100.0, R_F, X_FUSE_AFT)),
