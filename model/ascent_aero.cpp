@@ -64,7 +64,7 @@ AscentAero::AscentAero(AscentAeroParameters parameters) : p_(std::move(parameter
   check_uncertainty(who, p_.uncertainty);
 }
 
-AeroLoads AscentAero::loads(const AirData& air, const Eigen::Vector3d& cm_body_m, double roll_moment_Nm) const {
+AeroLoads AscentAero::loads(const AirData& air, const Eigen::Vector3d& cm_body_m, double roll_moment_N_m) const {
   const double M = air.mach;
   const double qS = air.dynamic_pressure_Pa * p_.reference_area_m2;
   const double qSl = qS * p_.reference_length_m;
@@ -84,9 +84,9 @@ AeroLoads AscentAero::loads(const AirData& air, const Eigen::Vector3d& cm_body_m
   AeroLoads out;
   out.F_body_N = F_axial_normal_body_N + F_side_body_N;
   // Eq. 22 moments: lever arms from the CM, plus roll and the pitching couple.
-  out.M_cm_body_Nm = (r_cp_normal_body_m - cm_body_m).cross(F_axial_normal_body_N) +
+  out.M_cm_body_N_m = (r_cp_normal_body_m - cm_body_m).cross(F_axial_normal_body_N) +
                      (r_cp_side_body_m - cm_body_m).cross(F_side_body_N) +
-                     Eigen::Vector3d(u.Cl.apply(p_.roll_moment_coefficient) * qSl + roll_moment_Nm,
+                     Eigen::Vector3d(u.Cl.apply(p_.roll_moment_coefficient) * qSl + roll_moment_N_m,
                                      u.Cm.apply(lookup(p_.Cm0, M)) * qSl, 0.0);
   return out;
 }
@@ -128,7 +128,7 @@ LiftoffNodalAero::LiftoffNodalAero(LiftoffNodalAeroParameters parameters) : p_(s
   x_side_centre_m_ = sum_s != 0.0 ? sum_xs / sum_s : mean_x;
 }
 
-AeroLoads LiftoffNodalAero::loads(const AirData& air, const Eigen::Vector3d& cm_body_m, double roll_moment_Nm) const {
+AeroLoads LiftoffNodalAero::loads(const AirData& air, const Eigen::Vector3d& cm_body_m, double roll_moment_N_m) const {
   // Direction of the air velocity in body axes from alpha and beta
   // (air_data.h: alpha = atan2(w, u), beta = asin(v / V)).
   const double u = std::cos(air.alpha_rad) * std::cos(air.beta_rad);
@@ -142,7 +142,7 @@ AeroLoads LiftoffNodalAero::loads(const AirData& air, const Eigen::Vector3d& cm_
 
   const AscentAeroUncertainty& unc = p_.uncertainty;
   AeroLoads out;
-  double roll_Nm = roll_moment_Nm;
+  double roll_N_m = roll_moment_N_m;
   for (const LiftoffNode& n : p_.nodes) {
     // Eq. 20, node i (with the dispersion scales, file comment).
     const double N_i = unc.CN.scale * (q * lookup(n.SC_N_m2, alpha_total_rad) * cos_phi);
@@ -152,8 +152,8 @@ AeroLoads LiftoffNodalAero::loads(const AirData& air, const Eigen::Vector3d& cm_
     const Eigen::Vector3d r_i_body_m(n.x_body_m + unc.cp_shift_m, 0.0, 0.0);
     out.F_body_N += F_i_body_N;
     // Eq. 21: lever arm of each node about the CM.
-    out.M_cm_body_Nm += (r_i_body_m - cm_body_m).cross(F_i_body_N);
-    roll_Nm += unc.Cl.scale * (q * lookup(n.SC_r_m2, alpha_total_rad) * p_.reference_length_m);
+    out.M_cm_body_N_m += (r_i_body_m - cm_body_m).cross(F_i_body_N);
+    roll_N_m += unc.Cl.scale * (q * lookup(n.SC_r_m2, alpha_total_rad) * p_.reference_length_m);
   }
   // Dispersion offsets (file comment); skipped when all are zero.
   if (unc.CA.offset != 0.0 || unc.CN.offset != 0.0 || unc.CS.offset != 0.0 || unc.Cm.offset != 0.0 || unc.Cl.offset != 0.0) {
@@ -163,12 +163,12 @@ AeroLoads LiftoffNodalAero::loads(const AirData& air, const Eigen::Vector3d& cm_
     const Eigen::Vector3d r_normal_body_m(x_normal_centre_m_ + unc.cp_shift_m, 0.0, 0.0);
     const Eigen::Vector3d r_side_body_m(x_side_centre_m_ + unc.cp_shift_m, 0.0, 0.0);
     out.F_body_N += F_axial_normal_body_N + F_side_body_N;
-    out.M_cm_body_Nm += (r_normal_body_m - cm_body_m).cross(F_axial_normal_body_N) +
+    out.M_cm_body_N_m += (r_normal_body_m - cm_body_m).cross(F_axial_normal_body_N) +
                         (r_side_body_m - cm_body_m).cross(F_side_body_N) +
                         Eigen::Vector3d(0.0, unc.Cm.offset * qS * p_.reference_length_m, 0.0);
-    roll_Nm += unc.Cl.offset * qS * p_.reference_length_m;
+    roll_N_m += unc.Cl.offset * qS * p_.reference_length_m;
   }
-  out.M_cm_body_Nm.x() += roll_Nm;
+  out.M_cm_body_N_m.x() += roll_N_m;
   return out;
 }
 
@@ -178,9 +178,9 @@ double LiftoffNodalAero::switch_g(double time_since_liftoff_s, double height_abo
 }
 
 AeroLoads ascent_aero_loads(AscentAeroMode mode, const LiftoffNodalAero& liftoff, const AscentAero& small_alpha,
-                            const AirData& air, const Eigen::Vector3d& cm_body_m, double roll_moment_Nm) {
-  return mode == AscentAeroMode::kLiftoffNodal ? liftoff.loads(air, cm_body_m, roll_moment_Nm)
-                                               : small_alpha.loads(air, cm_body_m, roll_moment_Nm);
+                            const AirData& air, const Eigen::Vector3d& cm_body_m, double roll_moment_N_m) {
+  return mode == AscentAeroMode::kLiftoffNodal ? liftoff.loads(air, cm_body_m, roll_moment_N_m)
+                                               : small_alpha.loads(air, cm_body_m, roll_moment_N_m);
 }
 
 }  // namespace rlvsim

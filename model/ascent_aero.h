@@ -71,7 +71,7 @@
 // for bit.
 //
 // Inputs: AirData (Mach, alpha, beta [rad], q [Pa]); r_cm [m] body axes;
-// roll_moment_Nm [N m], RM of eq. 21-22 (RCS, control surfaces, fin and
+// roll_moment_N_m [N m], RM of eq. 21-22 (RCS, control surfaces, fin and
 // surface misalignments), added to M_x. Outputs: AeroLoads (F_body [N],
 // M about the CM [N m]).
 // Pure: const, allocation-free, no hidden state.
@@ -113,8 +113,8 @@ class AscentAero {
   /// throws std::invalid_argument naming the table.
   explicit AscentAero(AscentAeroParameters parameters);
 
-  /// Eq. 22 loads; cm_body_m [m] from the nose tip; roll_moment_Nm [N m] = RM.
-  AeroLoads loads(const AirData& air, const Eigen::Vector3d& cm_body_m, double roll_moment_Nm) const;
+  /// Eq. 22 loads; cm_body_m [m] from the nose tip; roll_moment_N_m [N m] = RM.
+  AeroLoads loads(const AirData& air, const Eigen::Vector3d& cm_body_m, double roll_moment_N_m) const;
 
   const AscentAeroParameters& parameters() const { return p_; }
 
@@ -153,8 +153,8 @@ class LiftoffNodalAero {
   /// alpha_t = 0, positive l_ref and switch value); throws std::invalid_argument.
   explicit LiftoffNodalAero(LiftoffNodalAeroParameters parameters);
 
-  /// Eq. 20-21 loads; cm_body_m [m] from the nose tip; roll_moment_Nm [N m] = RM.
-  AeroLoads loads(const AirData& air, const Eigen::Vector3d& cm_body_m, double roll_moment_Nm) const;
+  /// Eq. 20-21 loads; cm_body_m [m] from the nose tip; roll_moment_N_m [N m] = RM.
+  AeroLoads loads(const AirData& air, const Eigen::Vector3d& cm_body_m, double roll_moment_N_m) const;
 
   /// g of the switch to the small-alpha model: height_above_pad_m - switch_value
   /// or time_since_liftoff_s - switch_value (negative: nodal model).
@@ -175,6 +175,6 @@ class LiftoffNodalAero {
 /// The loads of the model selected by `mode` (the lead switches the mode at
 /// the root of LiftoffNodalAero::switch_g).
 AeroLoads ascent_aero_loads(AscentAeroMode mode, const LiftoffNodalAero& liftoff, const AscentAero& small_alpha,
-                            const AirData& air, const Eigen::Vector3d& cm_body_m, double roll_moment_Nm);
+                            const AirData& air, const Eigen::Vector3d& cm_body_m, double roll_moment_N_m);
 
 }  // namespace rlvsim

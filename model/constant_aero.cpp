@@ -22,7 +22,7 @@ AeroLoads ConstantAero::loads(const AirData& air, const Eigen::Vector3d& omega_b
   const Eigen::Vector3d M_mrc(qS * b * (p_.Cl + p_.Clp * pb + p_.Clr * rb),
                               qS * c * (p_.Cm + p_.Cmq * qc),
                               qS * b * (p_.Cn + p_.Cnp * pb + p_.Cnr * rb));
-  out.M_cm_body_Nm = M_mrc + (p_.mrc_body_m - cm_body_m).cross(out.F_body_N);
+  out.M_cm_body_N_m = M_mrc + (p_.mrc_body_m - cm_body_m).cross(out.F_body_N);
   return out;
 }
 

@@ -34,7 +34,7 @@ struct ConstantAeroParameters {
 
 struct AeroLoads {
   Eigen::Vector3d F_body_N = Eigen::Vector3d::Zero();     ///< [N] aerodynamic force, body axes
-  Eigen::Vector3d M_cm_body_Nm = Eigen::Vector3d::Zero(); ///< [N m] moment about the CM, body axes
+  Eigen::Vector3d M_cm_body_N_m = Eigen::Vector3d::Zero(); ///< [N m] moment about the CM, body axes
 };
 
 class ConstantAero {

@@ -205,12 +205,12 @@ SolidMotorOutput SolidMotor::evaluate(const SolidMotorInput& in) const {
   out.thrust_N = out.thrust_vac_N - in.ambient_pressure_Pa * parameters_.nozzle_exit_area_m2;
   const Eigen::Vector3d& r_t = out.r_nozzle_from_cm_body_m;
   out.F_thrust_body_N = out.thrust_N * out.thrust_direction_body;
-  out.M_thrust_cm_body_Nm = r_t.cross(out.F_thrust_body_N);
+  out.M_thrust_cm_body_N_m = r_t.cross(out.F_thrust_body_N);
   // Jet damping, eq. 16 and 17.
   out.F_jet_damping_body_N = -out.mdot_kg_s * in.omega_body.cross(r_t);
-  out.M_jet_damping_cm_body_Nm = r_t.cross(out.F_jet_damping_body_N);
+  out.M_jet_damping_cm_body_N_m = r_t.cross(out.F_jet_damping_body_N);
   out.F_body_N = out.F_thrust_body_N + out.F_jet_damping_body_N;
-  out.M_cm_body_Nm = out.M_thrust_cm_body_Nm + out.M_jet_damping_cm_body_Nm;
+  out.M_cm_body_N_m = out.M_thrust_cm_body_N_m + out.M_jet_damping_cm_body_N_m;
   return out;
 }
 

@@ -151,11 +151,11 @@ struct SolidMotorInput {
 
 struct SolidMotorOutput {
   Eigen::Vector3d F_thrust_body_N = Eigen::Vector3d::Zero();        ///< [N] F d
-  Eigen::Vector3d M_thrust_cm_body_Nm = Eigen::Vector3d::Zero();    ///< [N m] r_t x F d
+  Eigen::Vector3d M_thrust_cm_body_N_m = Eigen::Vector3d::Zero();    ///< [N m] r_t x F d
   Eigen::Vector3d F_jet_damping_body_N = Eigen::Vector3d::Zero();   ///< [N] eq. 16
-  Eigen::Vector3d M_jet_damping_cm_body_Nm = Eigen::Vector3d::Zero();  ///< [N m] eq. 17
+  Eigen::Vector3d M_jet_damping_cm_body_N_m = Eigen::Vector3d::Zero();  ///< [N m] eq. 17
   Eigen::Vector3d F_body_N = Eigen::Vector3d::Zero();               ///< [N] thrust + jet damping
-  Eigen::Vector3d M_cm_body_Nm = Eigen::Vector3d::Zero();           ///< [N m] thrust + jet damping
+  Eigen::Vector3d M_cm_body_N_m = Eigen::Vector3d::Zero();           ///< [N m] thrust + jet damping
   Eigen::Vector3d thrust_direction_body = Eigen::Vector3d::UnitX();  ///< [-] unit vector d
   Eigen::Vector3d r_nozzle_from_cm_body_m = Eigen::Vector3d::Zero();  ///< [m] r_t
   double thrust_vac_N = 0.0;          ///< [N] F_vac(t_b)

@@ -61,7 +61,7 @@ AeroLoads TabulatedRocketAero::loads(const AirData& air, const Eigen::Vector3d& 
   const Eigen::Vector3d M_mrc_body(qS * p_.reference_span_m * coefficient(AeroCoefficient::kCl, air),
                                    qS * p_.reference_chord_m * coefficient(AeroCoefficient::kCm, air),
                                    qS * p_.reference_span_m * coefficient(AeroCoefficient::kCn, air));
-  out.M_cm_body_Nm = M_mrc_body + (mrc_body_m - cm_body_m).cross(out.F_body_N);
+  out.M_cm_body_N_m = M_mrc_body + (mrc_body_m - cm_body_m).cross(out.F_body_N);
   return out;
 }
 

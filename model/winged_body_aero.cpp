@@ -449,7 +449,7 @@ WingedBodyAeroResult WingedBodyAero::evaluate(Condition& ma, const AirData& air,
   // Eq. 28-30 about the MRC, then transferred to the CM.
   const Eigen::Vector3d M_mrc_body(qS * p_.reference_span_m * c.Cl, qS * p_.reference_chord_m * c.Cm,
                                    qS * p_.reference_span_m * c.Cn);
-  out.loads.M_cm_body_Nm = M_mrc_body + (p_.mrc_body_m - cm_body_m).cross(out.loads.F_body_N);
+  out.loads.M_cm_body_N_m = M_mrc_body + (p_.mrc_body_m - cm_body_m).cross(out.loads.F_body_N);
   return out;
 }
 

@@ -97,11 +97,11 @@ RhsStatus SixDofSystem::evaluate(double t, std::span<const double> y, FlightSign
   if (aero_) {
     const AeroLoads loads = aero_->loads(s.air, s.omega_body, cm_body_m);
     s.F_aero_body = loads.F_body_N;
-    s.M_aero_cm_body = loads.M_cm_body_Nm;
+    s.M_aero_cm_body = loads.M_cm_body_N_m;
   } else if (tabulated_aero_) {
     const AeroLoads loads = tabulated_aero_->loads(s.air, mrc_body_m, cm_body_m);
     s.F_aero_body = loads.F_body_N;
-    s.M_aero_cm_body = loads.M_cm_body_Nm;
+    s.M_aero_cm_body = loads.M_cm_body_N_m;
   } else {
     s.F_aero_body.setZero();
     s.M_aero_cm_body.setZero();

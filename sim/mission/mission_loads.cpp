@@ -14,9 +14,9 @@ void MissionLoads::apply_ignition_rise(SolidMotorOutput& m, double t, double ris
   double x = std::clamp(t / rise_time_s, 0.0, 1.0);
   const double k = x * x * (3.0 - 2.0 * x);
   m.F_body_N *= k;
-  m.M_cm_body_Nm *= k;
+  m.M_cm_body_N_m *= k;
   m.F_thrust_body_N *= k;
-  m.M_thrust_cm_body_Nm *= k;
+  m.M_thrust_cm_body_N_m *= k;
   m.thrust_N *= k;
   m.mdot_kg_s *= k;
 }
@@ -64,10 +64,10 @@ StackLoads MissionLoads::stack(AscentAeroMode mode, const AirData& air, const Ei
     const double phi = (cross ? std::numbers::pi / 4 : 0.0) + k * std::numbers::pi / 2;
     const double Nk = N_delta * d.fin_rad[k];
     out.fins.F_body_N += Nk * Eigen::Vector3d(0.0, std::sin(phi), -std::cos(phi));
-    out.fins.M_cm_body_Nm += Nk * Eigen::Vector3d(-fins.radius_m, lever * std::cos(phi), lever * std::sin(phi));
+    out.fins.M_cm_body_N_m += Nk * Eigen::Vector3d(-fins.radius_m, lever * std::cos(phi), lever * std::sin(phi));
   }
   out.total.F_body_N += out.fins.F_body_N;
-  out.total.M_cm_body_Nm += out.fins.M_cm_body_Nm;
+  out.total.M_cm_body_N_m += out.fins.M_cm_body_N_m;
   return out;
 }
 
@@ -84,7 +84,7 @@ AeroLoads MissionLoads::winged_body_symmetric(const AirData& air, const SurfaceC
   AeroLoads out;
   // Eq. 23 with CS = 0, then the moment about the MRC transferred to the CM.
   out.F_body_N = qS * (C_stability_from_body(air.alpha_rad).transpose() * Eigen::Vector3d(-c.CD, 0.0, -c.CL));
-  out.M_cm_body_Nm = Eigen::Vector3d(0.0, qS * wb.reference_chord_m * c.Cm, 0.0) +
+  out.M_cm_body_N_m = Eigen::Vector3d(0.0, qS * wb.reference_chord_m * c.Cm, 0.0) +
                      (wb.mrc_body_m - cm).cross(out.F_body_N);
   return out;
 }

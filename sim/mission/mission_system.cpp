@@ -226,22 +226,22 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
   } else if (stacked) {
     const StackLoads a = loads_.stack(mode_.ascent_aero, f.air, cm, achieved);
     f.F_aero_body = a.total.F_body_N;
-    f.M_aero_cm_body = a.total.M_cm_body_Nm;
+    f.M_aero_cm_body = a.total.M_cm_body_N_m;
     s.F_fins_body = a.fins.F_body_N;
-    s.M_fins_body = a.fins.M_cm_body_Nm;
+    s.M_fins_body = a.fins.M_cm_body_N_m;
   } else {
     // The loads at the achieved deflections, at zero deflections (the trim
     // feedforward, step 7) and the control effectiveness from one set of
     // Mach/alpha look-ups (MissionLoads::winged_body_flight).
     winged_body_flight = loads_.winged_body_flight(f.air, omega_air_body, achieved, cm);
     f.F_aero_body = winged_body_flight->loads.F_body_N;
-    f.M_aero_cm_body = winged_body_flight->loads.M_cm_body_Nm;
+    f.M_aero_cm_body = winged_body_flight->loads.M_cm_body_N_m;
   }
   if (config_.fault && t >= config_.fault->time_s && config_.fault->signal == "aero_force") {
     f.F_aero_body.setConstant(std::numeric_limits<double>::quiet_NaN());
   }
   f.F_total_body = f.F_aero_body + s.motor.F_body_N;
-  f.M_total_cm_body = f.M_aero_cm_body + s.motor.M_cm_body_Nm;  // + the RCS torque, step 7
+  f.M_total_cm_body = f.M_aero_cm_body + s.motor.M_cm_body_N_m;  // + the RCS torque, step 7
   f.specific_force_body = f.F_total_body / f.mass_kg;
 
   // Signals the guidance, the derivatives and the events need (the
@@ -289,9 +289,9 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
   // statically unstable moment at the flown alpha (eq. 20-22), which would
   // otherwise make the attitude lag the steering programme.
   if (!stacked) {
-    s.trim_moment_body_N_m = -winged_body_flight->loads_at_zero_deflections.M_cm_body_Nm;
+    s.trim_moment_body_N_m = -winged_body_flight->loads_at_zero_deflections.M_cm_body_N_m;
   } else if (!on_pad) {
-    s.trim_moment_body_N_m = -loads_.stack(mode_.ascent_aero, f.air, cm, SurfaceCommands{}).total.M_cm_body_Nm;
+    s.trim_moment_body_N_m = -loads_.stack(mode_.ascent_aero, f.air, cm, SurfaceCommands{}).total.M_cm_body_N_m;
   }
   ci.moment_demand_body_N_m += s.trim_moment_body_N_m;
   ci.dynamic_pressure_Pa = qbar;

@@ -143,15 +143,15 @@ void PointMassMissionSystem::trim(double t, MissionSignals& s, bool trimmed) con
       MissionLoads::apply_ignition_rise(s.motor, t, ignition_rise_time_s_);
       const StackLoads a = loads_.stack(mode_.ascent_aero, f.air, cm, d);
       f.F_aero_body = a.total.F_body_N;
-      f.M_aero_cm_body = a.total.M_cm_body_Nm;
+      f.M_aero_cm_body = a.total.M_cm_body_N_m;
     } else {
       s.motor = SolidMotorOutput{};
       const AeroLoads a = loads_.winged_body(f.air, Eigen::Vector3d::Zero(), d, cm);
       f.F_aero_body = a.F_body_N;
-      f.M_aero_cm_body = a.M_cm_body_Nm;
+      f.M_aero_cm_body = a.M_cm_body_N_m;
     }
     total.F_body_N = f.F_aero_body + s.motor.F_body_N;
-    total.M_cm_body_Nm = f.M_aero_cm_body + s.motor.M_cm_body_Nm;
+    total.M_cm_body_N_m = f.M_aero_cm_body + s.motor.M_cm_body_N_m;
     return total;
   };
   const bool held = mode_.phase == MissionPhase::kOnPad || mode_.phase == MissionPhase::kLanded;
@@ -192,7 +192,7 @@ void PointMassMissionSystem::trim(double t, MissionSignals& s, bool trimmed) con
   }
   s.M_rcs_body = s.allocation.rcs_torque_body_N_m;
   f.F_total_body = L.F_body_N;
-  f.M_total_cm_body = L.M_cm_body_Nm + s.M_rcs_body;  // the residual of the trim
+  f.M_total_cm_body = L.M_cm_body_N_m + s.M_rcs_body;  // the residual of the trim
   s.speed_brake_flare_rad = MissionLoads::speed_brake_flare_rad(s.allocation.deflections);
 }
 

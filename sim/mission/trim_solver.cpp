@@ -13,7 +13,7 @@ TrimSolution solve_trim(const std::function<AeroLoads(const SurfaceCommands&)>& 
     D = *initial_demand;
   } else {
     out.loads = loads_at(SurfaceCommands{});
-    R_prev = out.loads.M_cm_body_Nm;
+    R_prev = out.loads.M_cm_body_N_m;
     D = -R_prev;
     have_previous = true;
   }
@@ -24,7 +24,7 @@ TrimSolution solve_trim(const std::function<AeroLoads(const SurfaceCommands&)>& 
     const bool last = pass + 1 == allocations;
     out.loads = (last && final_loads_at) ? final_loads_at(out.allocation.deflections) : loads_at(out.allocation.deflections);
     if (last) break;
-    const Eigen::Vector3d R = out.loads.M_cm_body_Nm + out.allocation.rcs_torque_body_N_m;
+    const Eigen::Vector3d R = out.loads.M_cm_body_N_m + out.allocation.rcs_torque_body_N_m;
     Eigen::Vector3d D_next;
     for (int a = 0; a < 3; ++a) {
       const double dD = D[a] - D_prev[a], dR = R[a] - R_prev[a];

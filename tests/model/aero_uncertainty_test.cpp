@@ -225,10 +225,10 @@ TEST_CASE("Small-alpha stack loads with uncertainty follow eq. 22 with the dispe
   check_close(out.F_body_N.y(), CS * qS, kRoundoff);
   check_close(out.F_body_N.z(), -CN * qS, kRoundoff);
   // M_y = N (x_cp - x_cm) + Cm0' q S l with N = CN' q S (along -z), x_cp shifted by 0.25 m.
-  check_close(out.M_cm_body_Nm.y(), CN * qS * (-9.0 + 0.25 - -7.0) + (1.3 * 0.02 + 0.004) * qS * l, kRoundoff);
+  check_close(out.M_cm_body_N_m.y(), CN * qS * (-9.0 + 0.25 - -7.0) + (1.3 * 0.02 + 0.004) * qS * l, kRoundoff);
   // M_z = F_y (x_cpS - x_cm).
-  check_close(out.M_cm_body_Nm.z(), CS * qS * (-9.5 + 0.25 - -7.0), kRoundoff);
-  check_close(out.M_cm_body_Nm.x(), (0.5 * 0.001 + 0.0005) * qS * l, kRoundoff);
+  check_close(out.M_cm_body_N_m.z(), CS * qS * (-9.5 + 0.25 - -7.0), kRoundoff);
+  check_close(out.M_cm_body_N_m.x(), (0.5 * 0.001 + 0.0005) * qS * l, kRoundoff);
 }
 
 TEST_CASE("The dispersed nodal lift-off model agrees with the dispersed small-alpha model at a small angle") {
@@ -267,7 +267,7 @@ TEST_CASE("The dispersed nodal lift-off model agrees with the dispersed small-al
   const double qS = air.dynamic_pressure_Pa * S;
   const double tolerance = 1e-6 * qS * 10.0;
   CHECK((a.F_body_N - b.F_body_N).norm() <= tolerance);
-  CHECK((a.M_cm_body_Nm - b.M_cm_body_Nm).norm() <= tolerance);
+  CHECK((a.M_cm_body_N_m - b.M_cm_body_N_m).norm() <= tolerance);
   // The offsets are present (a nonzero normal force at 1e-4 rad dominated by offset_CN 0.003).
   CHECK(std::abs(b.F_body_N.z()) > 0.5 * 0.003 * qS);
 }

@@ -105,9 +105,9 @@ TEST_CASE("Eq. 22 forces and moments about a CM on the axis match the hand calcu
   CHECK(Y > 0.0);  // beta < 0 (air from the left) pushes to the right
   // Paper: MAX = Cr Q S l + RM, MAY = FAZ (l_CG - X_CP) + Cm0 Q S l, MAZ = FAY (l_CG - Z_CY),
   // with FAZ = N and l_CG - X_CP = x_cp - x_cm (x forward; -6.25 + 10.2 = 3.95 m).
-  CHECK(L.M_cm_body_Nm.x() == doctest::Approx(0.001 * q * S * l + RM).epsilon(kRoundoff));
-  CHECK(L.M_cm_body_Nm.y() == doctest::Approx(N * 3.95 + -0.4 * q * S * l).epsilon(kRoundoff));
-  CHECK(L.M_cm_body_Nm.z() == doctest::Approx(Y * (-8.1 + 10.2)).epsilon(kRoundoff));
+  CHECK(L.M_cm_body_N_m.x() == doctest::Approx(0.001 * q * S * l + RM).epsilon(kRoundoff));
+  CHECK(L.M_cm_body_N_m.y() == doctest::Approx(N * 3.95 + -0.4 * q * S * l).epsilon(kRoundoff));
+  CHECK(L.M_cm_body_N_m.z() == doctest::Approx(Y * (-8.1 + 10.2)).epsilon(kRoundoff));
 }
 
 TEST_CASE("A centre of pressure behind the CM gives a restoring pitching and yawing moment") {
@@ -118,9 +118,9 @@ TEST_CASE("A centre of pressure behind the CM gives a restoring pitching and yaw
   const AscentAero model(p);
   const Eigen::Vector3d cm_ahead(-5.0, 0.0, 0.0);  // ahead of both centres of pressure
   const AeroLoads up = model.loads(air_at(0.8, 2.0 * kRadPerDeg, 0.0, 1e4), cm_ahead, 0.0);
-  CHECK(up.M_cm_body_Nm.y() < 0.0);  // positive alpha: nose-down
+  CHECK(up.M_cm_body_N_m.y() < 0.0);  // positive alpha: nose-down
   const AeroLoads side = model.loads(air_at(0.8, 0.0, 2.0 * kRadPerDeg, 1e4), cm_ahead, 0.0);
-  CHECK(side.M_cm_body_Nm.z() > 0.0);  // positive beta: nose turns into the wind (to the right)
+  CHECK(side.M_cm_body_N_m.z() > 0.0);  // positive beta: nose turns into the wind (to the right)
 }
 
 TEST_CASE("An off-axis CM adds the cross-product arms of the axial, normal and side forces") {
@@ -135,9 +135,9 @@ TEST_CASE("An off-axis CM adds the cross-product arms of the axial, normal and s
   const double Mx = (ry * Fz - rz * 0.0) + (ry * 0.0 - rz * Fy) + 0.001 * q * S * l;
   const double My = (rz * Fx - ax * Fz) + (rz * 0.0 - sx * 0.0) + -0.4 * q * S * l;
   const double Mz = (ax * 0.0 - ry * Fx) + (sx * Fy - ry * 0.0);
-  CHECK(L.M_cm_body_Nm.x() == doctest::Approx(Mx).epsilon(kRoundoff));
-  CHECK(L.M_cm_body_Nm.y() == doctest::Approx(My).epsilon(kRoundoff));
-  CHECK(L.M_cm_body_Nm.z() == doctest::Approx(Mz).epsilon(kRoundoff));
+  CHECK(L.M_cm_body_N_m.x() == doctest::Approx(Mx).epsilon(kRoundoff));
+  CHECK(L.M_cm_body_N_m.y() == doctest::Approx(My).epsilon(kRoundoff));
+  CHECK(L.M_cm_body_N_m.z() == doctest::Approx(Mz).epsilon(kRoundoff));
 }
 
 TEST_CASE("The stack coefficients are interpolated linearly in Mach") {
@@ -165,9 +165,9 @@ TEST_CASE("In the pitch plane the nodal forces and moments are the sums of eq. 2
   CHECK(L.F_body_N.z() == doctest::Approx(-(N1 + N2 + N3)).epsilon(kRoundoff));
   // PM = sum N_i (X_cg - X_i) in the paper's aft distances = sum N_i (x_i - x_cm) here.
   const double PM = N1 * (-2.0 + 10.2) + N2 * (-9.0 + 10.2) + N3 * (-15.0 + 10.2);
-  CHECK(L.M_cm_body_Nm.y() == doctest::Approx(PM).epsilon(kRoundoff));
+  CHECK(L.M_cm_body_N_m.y() == doctest::Approx(PM).epsilon(kRoundoff));
   // RM = sum SC_r Q l_ref (the fins' 0.01 m^2).
-  CHECK(L.M_cm_body_Nm.x() == doctest::Approx(q * 0.01 * 1.0).epsilon(kRoundoff));
+  CHECK(L.M_cm_body_N_m.x() == doctest::Approx(q * 0.01 * 1.0).epsilon(kRoundoff));
 }
 
 TEST_CASE("On the pad a wind from the side gives the full crossflow side force and yawing moment") {
@@ -181,9 +181,9 @@ TEST_CASE("On the pad a wind from the side gives the full crossflow side force a
   CHECK(L.F_body_N.y() == doctest::Approx(S1 + S2 + S3).epsilon(kRoundoff));
   CHECK(L.F_body_N.z() == doctest::Approx(0.0).scale(q));
   // YM = sum S_i (x_i - x_cm); roll = RM input + fins' SC_r.
-  CHECK(L.M_cm_body_Nm.z() ==
+  CHECK(L.M_cm_body_N_m.z() ==
         doctest::Approx(S1 * (-2.0 + 10.2) + S2 * (-9.0 + 10.2) + S3 * (-15.0 + 10.2)).epsilon(kRoundoff));
-  CHECK(L.M_cm_body_Nm.x() == doctest::Approx(50.0 + q * 0.01).epsilon(kRoundoff));
+  CHECK(L.M_cm_body_N_m.x() == doctest::Approx(50.0 + q * 0.01).epsilon(kRoundoff));
 }
 
 TEST_CASE("A crossflow between the planes splits by the aerodynamic roll angle") {
@@ -248,7 +248,7 @@ TEST_CASE("The shipped lift-off and small-alpha data agree on the normal-force s
   auto slope = [&](const auto& model, int component, bool moment) {
     const AeroLoads L1 = model.loads(air_at(0.25, a1, 0.0, q), cm, 0.0);
     const AeroLoads L2 = model.loads(air_at(0.25, a2, 0.0, q), cm, 0.0);
-    return moment ? (L2.M_cm_body_Nm[component] - L1.M_cm_body_Nm[component]) / (a2 - a1)
+    return moment ? (L2.M_cm_body_N_m[component] - L1.M_cm_body_N_m[component]) / (a2 - a1)
                   : (L2.F_body_N[component] - L1.F_body_N[component]) / (a2 - a1);
   };
   CHECK(slope(nodal, 2, false) == doctest::Approx(slope(small, 2, false)).epsilon(kModelAgreement));

@@ -241,9 +241,9 @@ TEST_CASE("the thrust moment about the CM is r x F written out by hand") {
   const double rx = -15.5 + 10.2, ry = 0.02, rz = -0.01 - 0.005;
   const double Fx = out.F_thrust_body_N.x(), Fy = out.F_thrust_body_N.y(), Fz = out.F_thrust_body_N.z();
   const double scale = out.thrust_N * 5.3;  // [N m] size of the moment terms
-  CHECK(std::abs(out.M_thrust_cm_body_Nm.x() - (ry * Fz - rz * Fy)) < kRoundoff * scale);
-  CHECK(std::abs(out.M_thrust_cm_body_Nm.y() - (rz * Fx - rx * Fz)) < kRoundoff * scale);
-  CHECK(std::abs(out.M_thrust_cm_body_Nm.z() - (rx * Fy - ry * Fx)) < kRoundoff * scale);
+  CHECK(std::abs(out.M_thrust_cm_body_N_m.x() - (ry * Fz - rz * Fy)) < kRoundoff * scale);
+  CHECK(std::abs(out.M_thrust_cm_body_N_m.y() - (rz * Fx - rx * Fz)) < kRoundoff * scale);
+  CHECK(std::abs(out.M_thrust_cm_body_N_m.z() - (rx * Fy - ry * Fx)) < kRoundoff * scale);
 
   // Pitch-plane hand case: an upward tilt a at l behind the CM pitches the nose down,
   // M_y = -l F sin a.
@@ -254,7 +254,7 @@ TEST_CASE("the thrust moment about the CM is r x F written out by hand") {
     i.cm_body_m = {-10.5, 0.0, 0.0};  // l = 5 m
     return i;
   }());
-  CHECK(o.M_thrust_cm_body_Nm.y() == doctest::Approx(-5.0 * o.thrust_N * std::sin(0.01)).epsilon(kRoundoff));
+  CHECK(o.M_thrust_cm_body_N_m.y() == doctest::Approx(-5.0 * o.thrust_N * std::sin(0.01)).epsilon(kRoundoff));
 }
 
 TEST_CASE("jet damping opposes the rotation with the magnitude mdot l^2 omega") {
@@ -271,18 +271,18 @@ TEST_CASE("jet damping opposes the rotation with the magnitude mdot l^2 omega") 
     CHECK(out.mdot_kg_s == doctest::Approx(mdot).epsilon(kRoundoff));
     // By hand: omega x r_t = (0, 0, q l) (the nozzle swings down); F_j = -mdot (0, 0, q l).
     CHECK(out.F_jet_damping_body_N.z() == doctest::Approx(-mdot * 0.1 * l).epsilon(kRoundoff));
-    CHECK(out.M_jet_damping_cm_body_Nm.y() == doctest::Approx(-mdot * l * l * 0.1).epsilon(kRoundoff));
-    CHECK(out.M_jet_damping_cm_body_Nm.x() == 0.0);
-    CHECK(out.M_jet_damping_cm_body_Nm.z() == 0.0);
+    CHECK(out.M_jet_damping_cm_body_N_m.y() == doctest::Approx(-mdot * l * l * 0.1).epsilon(kRoundoff));
+    CHECK(out.M_jet_damping_cm_body_N_m.x() == 0.0);
+    CHECK(out.M_jet_damping_cm_body_N_m.z() == 0.0);
   }
   SUBCASE("yaw rate") {
     in.omega_body = {0.0, 0.0, -0.2};  // [rad/s] test choice
     const SolidMotorOutput out = motor.evaluate(in);
-    CHECK(out.M_jet_damping_cm_body_Nm.z() == doctest::Approx(mdot * l * l * 0.2).epsilon(kRoundoff));
+    CHECK(out.M_jet_damping_cm_body_N_m.z() == doctest::Approx(mdot * l * l * 0.2).epsilon(kRoundoff));
   }
   SUBCASE("roll rate about the nozzle axis is not damped") {
     in.omega_body = {0.3, 0.0, 0.0};  // [rad/s] test choice
-    CHECK(motor.evaluate(in).M_jet_damping_cm_body_Nm.norm() == 0.0);
+    CHECK(motor.evaluate(in).M_jet_damping_cm_body_N_m.norm() == 0.0);
   }
   SUBCASE("any rate and any nozzle offset: omega . M_j = -mdot |r_t x omega|^2 <= 0") {
     std::mt19937 rng(20160523);  // fixed seed (HEX-01 date) for a reproducible sample
@@ -293,7 +293,7 @@ TEST_CASE("jet damping opposes the rotation with the magnitude mdot l^2 omega") 
       const SolidMotorOutput out = motor.evaluate(in);
       const Eigen::Vector3d& r = out.r_nozzle_from_cm_body_m;
       const double expected = -mdot * r.cross(in.omega_body).squaredNorm();
-      const double power = in.omega_body.dot(out.M_jet_damping_cm_body_Nm);
+      const double power = in.omega_body.dot(out.M_jet_damping_cm_body_N_m);
       CHECK(power <= 0.0);
       CHECK(power == doctest::Approx(expected).epsilon(kPowerRelative));
     }
@@ -309,7 +309,7 @@ TEST_CASE("the motor gives no thrust or mass flow before ignition and after burn
   CHECK(out.thrust_N == 0.0);
   CHECK(out.mdot_kg_s == 0.0);
   CHECK(out.F_body_N.norm() == 0.0);
-  CHECK(out.M_cm_body_Nm.norm() == 0.0);
+  CHECK(out.M_cm_body_N_m.norm() == 0.0);
   CHECK(out.propellant_mass_kg == 0.0);
   in.mode = MotorMode::kNotIgnited;
   out = motor.evaluate(in);

@@ -81,9 +81,9 @@ TEST_CASE("the case 17 tables reproduce sim_04's aerodynamic loads at lift-off")
   CHECK(l.F_body_N.x() / kPoundForce_N == doctest::Approx(0.00499704134777).epsilon(kReference));
   CHECK(l.F_body_N.y() == 0.0);
   CHECK(l.F_body_N.z() / kPoundForce_N == doctest::Approx(0.0153058741041).epsilon(kReference));
-  CHECK(l.M_cm_body_Nm.x() == 0.0);
-  CHECK(l.M_cm_body_Nm.y() / (kPoundForce_N * kFoot_m) == doctest::Approx(0.0569213888845).epsilon(kReference));
-  CHECK(l.M_cm_body_Nm.z() == 0.0);
+  CHECK(l.M_cm_body_N_m.x() == 0.0);
+  CHECK(l.M_cm_body_N_m.y() / (kPoundForce_N * kFoot_m) == doctest::Approx(0.0569213888845).epsilon(kReference));
+  CHECK(l.M_cm_body_N_m.z() == 0.0);
 }
 
 TEST_CASE("coefficients interpolate linearly and drag follows the total angle of attack") {
@@ -111,7 +111,7 @@ TEST_CASE("lift and drag act in wind axes and side force along body y") {
   CHECK(l.F_body_N.x() == doctest::Approx(qS * (-CD * std::cos(alpha) + CL * std::sin(alpha))).epsilon(kRoundoff));
   CHECK(l.F_body_N.z() == doctest::Approx(qS * (-CD * std::sin(alpha) - CL * std::cos(alpha))).epsilon(kRoundoff));
   CHECK(std::abs(l.F_body_N.y()) < kRoundoff * qS);
-  CHECK(l.M_cm_body_Nm.y() == doctest::Approx(qS * 3.0 * (-0.6 * 2.0 / 20.0)).epsilon(kRoundoff));
+  CHECK(l.M_cm_body_N_m.y() == doctest::Approx(qS * 3.0 * (-0.6 * 2.0 / 20.0)).epsilon(kRoundoff));
 }
 
 TEST_CASE("the moment is transferred from the moment reference centre to the CM") {
@@ -125,18 +125,18 @@ TEST_CASE("the moment is transferred from the moment reference centre to the CM"
   CHECK(at_cm.F_body_N.isApprox(at_mrc.F_body_N, kRoundoff));
   // The MRC lies 3.91879 m behind the CM: (r_mrc - r_cm) x F has z = dx * F_y.
   const double dx = mrc.x() - cm.x();
-  CHECK(at_cm.M_cm_body_Nm.z() ==
-        doctest::Approx(at_mrc.M_cm_body_Nm.z() + dx * at_mrc.F_body_N.y()).epsilon(kRoundoff));
-  CHECK(at_mrc.M_cm_body_Nm.z() == doctest::Approx(qS * 3.0 * 0.06).epsilon(kRoundoff));
+  CHECK(at_cm.M_cm_body_N_m.z() ==
+        doctest::Approx(at_mrc.M_cm_body_N_m.z() + dx * at_mrc.F_body_N.y()).epsilon(kRoundoff));
+  CHECK(at_mrc.M_cm_body_N_m.z() == doctest::Approx(qS * 3.0 * 0.06).epsilon(kRoundoff));
   // Side force to the left (negative) acting behind the CM yaws the nose right (positive): stable.
-  CHECK(at_cm.M_cm_body_Nm.z() > at_mrc.M_cm_body_Nm.z());
+  CHECK(at_cm.M_cm_body_N_m.z() > at_mrc.M_cm_body_N_m.z());
 }
 
 TEST_CASE("no dynamic pressure, no load") {
   const TabulatedRocketAero aero(twostage());
   const AeroLoads l = aero.loads(air(0.1, 0.05, 0.0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d::Zero());
   CHECK(l.F_body_N.isZero(0.0));
-  CHECK(l.M_cm_body_Nm.isZero(0.0));
+  CHECK(l.M_cm_body_N_m.isZero(0.0));
 }
 
 TEST_CASE("tables that are not 1-D or not against a known variable are refused") {

@@ -46,7 +46,7 @@ AirData air_at(double mach, double alpha_deg, double beta_deg) {
 void check_same(const AeroLoads& a, const AeroLoads& b) {
   for (int k = 0; k < 3; ++k) {
     CHECK(same_bits_or_both_nan(a.F_body_N[k], b.F_body_N[k]));
-    CHECK(same_bits_or_both_nan(a.M_cm_body_Nm[k], b.M_cm_body_Nm[k]));
+    CHECK(same_bits_or_both_nan(a.M_cm_body_N_m[k], b.M_cm_body_N_m[k]));
   }
 }
 

@@ -363,9 +363,9 @@ TEST_CASE("Moments are transferred from the moment reference centre to the CM by
   CHECK(L.F_body_N.x() == doctest::Approx(Fx).epsilon(kRoundoff));
   CHECK(L.F_body_N.y() == doctest::Approx(Fy).epsilon(kRoundoff));
   CHECK(L.F_body_N.z() == doctest::Approx(Fz).epsilon(kRoundoff));
-  CHECK(L.M_cm_body_Nm.x() == doctest::Approx(q * S * b * Cl + (dy * Fz - dz * Fy)).epsilon(kRoundoff));
-  CHECK(L.M_cm_body_Nm.y() == doctest::Approx(q * S * c * -0.02 + (dz * Fx - dx * Fz)).epsilon(kRoundoff));
-  CHECK(L.M_cm_body_Nm.z() == doctest::Approx(q * S * b * Cn + (dx * Fy - dy * Fx)).epsilon(kRoundoff));
+  CHECK(L.M_cm_body_N_m.x() == doctest::Approx(q * S * b * Cl + (dy * Fz - dz * Fy)).epsilon(kRoundoff));
+  CHECK(L.M_cm_body_N_m.y() == doctest::Approx(q * S * c * -0.02 + (dz * Fx - dx * Fz)).epsilon(kRoundoff));
+  CHECK(L.M_cm_body_N_m.z() == doctest::Approx(q * S * b * Cn + (dx * Fy - dy * Fx)).epsilon(kRoundoff));
 }
 
 TEST_CASE("pitch_control gives Cm about the CM and the table slopes of the elevons and the body flap") {

@@ -36,7 +36,7 @@ LiftoffNodalAeroParameters one_node() {
 void check_same(const AeroLoads& a, const AeroLoads& b) {
   for (int k = 0; k < 3; ++k) {
     CHECK(same_bits_or_both_nan(a.F_body_N[k], b.F_body_N[k]));
-    CHECK(same_bits_or_both_nan(a.M_cm_body_Nm[k], b.M_cm_body_Nm[k]));
+    CHECK(same_bits_or_both_nan(a.M_cm_body_N_m[k], b.M_cm_body_N_m[k]));
   }
 }
 
@@ -126,8 +126,8 @@ TEST_CASE("the stack's outer-elevon roll moment is the difference of the two lat
           ascent_aero_loads(AscentAeroMode::kSmallAlpha, f.liftoff, f.small_alpha, air, cm, RM);
       const StackLoads stack = f.loads.stack(AscentAeroMode::kSmallAlpha, air, cm, d);
       // No fin deflection: the fins add zero forces and moments.
-      CHECK(same_bits_or_both_nan(stack.total.M_cm_body_Nm.x(), body.M_cm_body_Nm.x() + stack.fins.M_cm_body_Nm.x()));
-      CHECK(same_bits_or_both_nan(stack.total.M_cm_body_Nm.y(), body.M_cm_body_Nm.y() + stack.fins.M_cm_body_Nm.y()));
+      CHECK(same_bits_or_both_nan(stack.total.M_cm_body_N_m.x(), body.M_cm_body_N_m.x() + stack.fins.M_cm_body_N_m.x()));
+      CHECK(same_bits_or_both_nan(stack.total.M_cm_body_N_m.y(), body.M_cm_body_N_m.y() + stack.fins.M_cm_body_N_m.y()));
       CHECK(same_bits_or_both_nan(stack.total.F_body_N.z(), body.F_body_N.z() + stack.fins.F_body_N.z()));
     }
   }
