@@ -187,7 +187,7 @@ RunOutcome run_once(const rlvsim::SimConfig& c) {
   const auto b = system->layout().block("position_eci");
   const Eigen::Vector3d r_eci(y[b.offset], y[b.offset + 1], y[b.offset + 2]);
   // ECI = ECEF at t = 0 (sim/mission/mission_system.cpp initial_state).
-  o.r_ecef_end = rlvsim::Ellipsoid::C_ecef_from_eci(c.earth.rotation_rate_rad_s * r.t_end) * r_eci;
+  o.r_ecef_end = rlvsim::Ellipsoid::C_eci_to_ecef(c.earth.rotation_rate_rad_s * r.t_end) * r_eci;
   return o;
 }
 

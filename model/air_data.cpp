@@ -20,9 +20,9 @@ AirData air_data_from_body_velocity(const Eigen::Vector3d& v_air_body, double de
   return d;
 }
 
-Eigen::Matrix3d C_stability_from_body(double alpha_rad) { return frame_rotation(2, -alpha_rad); }
+Eigen::Matrix3d C_body_to_stability(double alpha_rad) { return frame_rotation(2, -alpha_rad); }
 
-Eigen::Matrix3d C_wind_from_body(double alpha_rad, double beta_rad) {
+Eigen::Matrix3d C_body_to_wind(double alpha_rad, double beta_rad) {
   return frame_rotation(3, beta_rad) * frame_rotation(2, -alpha_rad);
 }
 

@@ -43,24 +43,24 @@ SteeringAngles AscentGuidance::steering_angles(double time_since_liftoff_s, doub
   return SteeringAngles{p_.roll_rad.at(x), p_.pitch_rad.at(x), p_.yaw_rad.at(x)};
 }
 
-Eigen::Matrix3d AscentGuidance::C_body_from_launch_ned(double time_since_liftoff_s, double altitude_m,
+Eigen::Matrix3d AscentGuidance::C_launch_ned_to_body(double time_since_liftoff_s, double altitude_m,
                                                        AscentGuidanceMode mode) const {
   const SteeringAngles a = steering_angles(time_since_liftoff_s, altitude_m, mode);
   return dcm_from_euler321(a.roll_rad, a.pitch_rad, a.yaw_rad);
 }
 
-Eigen::Matrix3d AscentGuidance::C_body_from_eci_commanded(double time_since_liftoff_s, double altitude_m,
+Eigen::Matrix3d AscentGuidance::C_eci_to_body_commanded(double time_since_liftoff_s, double altitude_m,
                                                           const LaunchFrame& launch_frame,
                                                           AscentGuidanceMode mode) const {
-  return C_body_from_launch_ned(time_since_liftoff_s, altitude_m, mode) *
-         C_launch_ned_from_lpi(launch_frame.azimuth_rad()) * launch_frame.C_lpi_from_eci();
+  return C_launch_ned_to_body(time_since_liftoff_s, altitude_m, mode) *
+         C_lpi_to_launch_ned(launch_frame.azimuth_rad()) * launch_frame.C_eci_to_lpi();
 }
 
 double AscentGuidance::g_end_of_vertical_rise(double time_since_liftoff_s, double altitude_m) const {
   return schedule_variable(time_since_liftoff_s, altitude_m) - p_.vertical_rise_end;
 }
 
-Eigen::Matrix3d AscentGuidance::C_launch_ned_from_lpi(double launch_azimuth_rad) {
+Eigen::Matrix3d AscentGuidance::C_lpi_to_launch_ned(double launch_azimuth_rad) {
   const double c = std::cos(launch_azimuth_rad), s = std::sin(launch_azimuth_rad);
   Eigen::Matrix3d C;
   // Rows: north, east, down in LPI components (X_L up, Y_L, Z_L along the azimuth).
@@ -72,19 +72,19 @@ Eigen::Matrix3d AscentGuidance::C_launch_ned_from_lpi(double launch_azimuth_rad)
 
 Eigen::Vector3d AscentGuidance::omega_body_commanded(double ts, double h, const LaunchFrame& launch_frame,
                                                      AscentGuidanceMode mode) const {
-  return omega_body_commanded(ts, h, launch_frame, mode, C_body_from_eci_commanded(ts, h, launch_frame, mode));
+  return omega_body_commanded(ts, h, launch_frame, mode, C_eci_to_body_commanded(ts, h, launch_frame, mode));
 }
 
 Eigen::Vector3d AscentGuidance::omega_body_commanded(double ts, double h, const LaunchFrame& launch_frame,
                                                      AscentGuidanceMode mode, const Eigen::Matrix3d& C) const {
   constexpr double dt = 0.05;  // [s]
   const double t_minus = std::max(ts - dt, 0.0);
-  // C_body_from_eci_commanded's product, in its order, with its constant factor taken once.
-  const Eigen::Matrix3d C_launch_ned_from_lpi_now = C_launch_ned_from_lpi(launch_frame.azimuth_rad());
+  // C_eci_to_body_commanded's product, in its order, with its constant factor taken once.
+  const Eigen::Matrix3d C_lpi_to_launch_ned_now = C_lpi_to_launch_ned(launch_frame.azimuth_rad());
   const Eigen::Matrix3d Cp =
-      C_body_from_launch_ned(ts + dt, h, mode) * C_launch_ned_from_lpi_now * launch_frame.C_lpi_from_eci();
+      C_launch_ned_to_body(ts + dt, h, mode) * C_lpi_to_launch_ned_now * launch_frame.C_eci_to_lpi();
   const Eigen::Matrix3d Cm =
-      C_body_from_launch_ned(t_minus, h, mode) * C_launch_ned_from_lpi_now * launch_frame.C_lpi_from_eci();
+      C_launch_ned_to_body(t_minus, h, mode) * C_lpi_to_launch_ned_now * launch_frame.C_eci_to_lpi();
   const Eigen::Matrix3d W = -(Cp - Cm) / (ts + dt - t_minus) * C.transpose();
   return {0.5 * (W(2, 1) - W(1, 2)), 0.5 * (W(0, 2) - W(2, 0)), 0.5 * (W(1, 0) - W(0, 1))};
 }

@@ -8,7 +8,7 @@
 // the 3-2-1 Euler angles (yaw psi, pitch theta, roll phi) of the commanded
 // body frame w.r.t. the launch-point NED frame frozen at the launch epoch
 // ("launch NED", an inertial frame):
-//   C_body_from_launch_ned = R1(phi) R2(theta) R3(psi)        (model/rotation.h)
+//   C_launch_ned_to_body = R1(phi) R2(theta) R3(psi)        (model/rotation.h)
 // so pitch is the elevation of body x above the launch-point horizontal
 // (90 deg = body x along the local up at the pad), yaw is the azimuth of body x
 // from north towards east (90 deg = due east) and roll is the rotation about
@@ -17,10 +17,10 @@
 // (section 2.3, model/launch_frame.h) and only relabels its axes: with the
 // launch azimuth A,
 //   north = cos A Z_L - sin A Y_L,  east = sin A Z_L + cos A Y_L,  down = -X_L,
-// which is C_launch_ned_from_lpi(A) below. Since ECI coincides with ECEF at
-// the launch epoch (section 2.2), launch NED is also C_ned_from_ecef at the
+// which is C_lpi_to_launch_ned(A) below. Since ECI coincides with ECEF at
+// the launch epoch (section 2.2), launch NED is also C_ecef_to_ned at the
 // launch point's geodetic latitude and longitude (model/ellipsoid.h).
-//   C_body_from_eci_cmd = C_body_from_launch_ned C_launch_ned_from_lpi(A) C_lpi_from_eci
+//   C_eci_to_body_cmd = C_launch_ned_to_body C_lpi_to_launch_ned(A) C_eci_to_lpi
 //
 // Schedule. The independent variable x is the time since lift-off [s] or the
 // geodetic altitude [m] (parameter `schedule`), the same for the three angles.
@@ -35,7 +35,7 @@
 //
 // Inputs: time since lift-off t [s], altitude h [m], the launch frame (LPI,
 // which carries the azimuth A) and the mode. Outputs: steering angles [rad],
-// C_body_from_launch_ned, C_body_from_eci_cmd.
+// C_launch_ned_to_body, C_eci_to_body_cmd.
 //
 // Parameters (AscentGuidanceParameters, config /ascent_guidance, see
 // sim/config/gnc_config.h): schedule; vertical_rise_end [s or m], finite (WBRV:
@@ -99,31 +99,31 @@ class AscentGuidance {
                                  AscentGuidanceMode mode) const;
 
   /// Commanded attitude w.r.t. launch NED: R1(phi) R2(theta) R3(psi).
-  Eigen::Matrix3d C_body_from_launch_ned(double time_since_liftoff_s, double altitude_m,
+  Eigen::Matrix3d C_launch_ned_to_body(double time_since_liftoff_s, double altitude_m,
                                          AscentGuidanceMode mode) const;
 
   /// Commanded attitude w.r.t. ECI (file comment).
-  Eigen::Matrix3d C_body_from_eci_commanded(double time_since_liftoff_s, double altitude_m,
+  Eigen::Matrix3d C_eci_to_body_commanded(double time_since_liftoff_s, double altitude_m,
                                             const LaunchFrame& launch_frame, AscentGuidanceMode mode) const;
 
   /// [rad/s] body rate of the commanded attitude, body axes, w.r.t. ECI: the
-  /// central difference of C_body_from_eci_commanded over +-0.05 s at the
+  /// central difference of C_eci_to_body_commanded over +-0.05 s at the
   /// altitude h ([w x] = -dC/dt C^T; one-sided at t = 0). The step is well
   /// below the knot spacing of any steering table (seconds).
   Eigen::Vector3d omega_body_commanded(double time_since_liftoff_s, double altitude_m,
                                        const LaunchFrame& launch_frame, AscentGuidanceMode mode) const;
-  /// The same given C_body_from_eci_commanded at (time_since_liftoff_s,
+  /// The same given C_eci_to_body_commanded at (time_since_liftoff_s,
   /// altitude_m, mode) (bit for bit the overload above, one attitude fewer).
   Eigen::Vector3d omega_body_commanded(double time_since_liftoff_s, double altitude_m,
                                        const LaunchFrame& launch_frame, AscentGuidanceMode mode,
-                                       const Eigen::Matrix3d& C_body_from_eci) const;
+                                       const Eigen::Matrix3d& C_eci_to_body) const;
 
   /// g-function of the end of the vertical rise [s or m]: x - vertical_rise_end.
   double g_end_of_vertical_rise(double time_since_liftoff_s, double altitude_m) const;
 
   /// Relabelling of the LPI axes as launch NED for launch azimuth A [rad]
-  /// (file comment): v_launch_ned = C_launch_ned_from_lpi(A) v_lpi.
-  static Eigen::Matrix3d C_launch_ned_from_lpi(double launch_azimuth_rad);
+  /// (file comment): v_launch_ned = C_lpi_to_launch_ned(A) v_lpi.
+  static Eigen::Matrix3d C_lpi_to_launch_ned(double launch_azimuth_rad);
 
   const AscentGuidanceParameters& parameters() const { return p_; }
 

@@ -35,10 +35,10 @@ Autopilot::Autopilot(AutopilotParameters parameters) : p_(std::move(parameters))
   require_gain_table(p_.rate_gain_yaw, "rate_gain_yaw");
 }
 
-Eigen::Vector3d Autopilot::attitude_error(const Eigen::Matrix3d& C_cmd_from_ref,
-                                          const Eigen::Matrix3d& C_body_from_ref) {
-  const Eigen::Matrix3d C_cmd_from_body = C_cmd_from_ref * C_body_from_ref.transpose();
-  const Quaternion q = quaternion_from_dcm(C_cmd_from_body);  // q_body_to_cmd, q0 >= 0
+Eigen::Vector3d Autopilot::attitude_error(const Eigen::Matrix3d& C_ref_to_cmd,
+                                          const Eigen::Matrix3d& C_ref_to_body) {
+  const Eigen::Matrix3d C_body_to_cmd = C_ref_to_cmd * C_ref_to_body.transpose();
+  const Quaternion q = quaternion_from_dcm(C_body_to_cmd);  // q_body_to_cmd, q0 >= 0
   const Eigen::Vector3d q_v = q.tail<3>();
   const double s = q_v.norm();
   if (s < 1e-12) return 2.0 * q_v / q[0];  // small-angle limit (q0 ~ 1)
@@ -55,7 +55,7 @@ Eigen::Vector3d Autopilot::rate_gains(double q) const {
 
 AutopilotOutput Autopilot::demand(const AutopilotInputs& in) const {
   AutopilotOutput out;
-  out.attitude_error_body_rad = attitude_error(in.C_cmd_from_ref, in.C_body_from_ref);
+  out.attitude_error_body_rad = attitude_error(in.C_ref_to_cmd, in.C_ref_to_body);
   out.moment_demand_body_N_m =
       attitude_gains(in.dynamic_pressure_Pa).cwiseProduct(out.attitude_error_body_rad) +
       rate_gains(in.dynamic_pressure_Pa).cwiseProduct(in.omega_cmd_body_rad_s - in.omega_body_rad_s);

@@ -6,7 +6,7 @@
 // among the control plants by ControlAllocation (section 3.8).
 //
 // Equations (per body axis i = roll x, pitch y, yaw z):
-//   C_err = C_cmd_from_body = C_cmd_from_ref C_body_from_ref^T
+//   C_err = C_body_to_cmd = C_ref_to_cmd C_ref_to_body^T
 //   q_err = quaternion_from_dcm(C_err) = q_body_to_cmd (scalar >= 0, model/rotation.h)
 //   theta_err = 2 atan2(|q_v|, q_0) q_v / |q_v|   (rotation vector, body axes;
 //               -> 2 q_v for small errors, which is the small-angle vector of
@@ -17,8 +17,8 @@
 // theta_err,y > 0 and a positive (nose-up) pitch demand; likewise roll right
 // wing down (+x) and yaw nose right (+z).
 //
-// Inputs (AutopilotInputs): C_cmd_from_ref (commanded body frame) and
-// C_body_from_ref (sensed, INS) w.r.t. one common reference frame (ECI for the
+// Inputs (AutopilotInputs): C_ref_to_cmd (commanded body frame) and
+// C_ref_to_body (sensed, INS) w.r.t. one common reference frame (ECI for the
 // ascent, NED for the descent; only the difference matters); sensed omega_body
 // [rad/s]; optional commanded rate omega_cmd_body [rad/s] (default zero);
 // dynamic pressure q [Pa] for the schedule.
@@ -60,8 +60,8 @@ struct AutopilotParameters {
 };
 
 struct AutopilotInputs {
-  Eigen::Matrix3d C_cmd_from_ref = Eigen::Matrix3d::Identity();   ///< commanded attitude
-  Eigen::Matrix3d C_body_from_ref = Eigen::Matrix3d::Identity();  ///< sensed attitude
+  Eigen::Matrix3d C_ref_to_cmd = Eigen::Matrix3d::Identity();   ///< commanded attitude
+  Eigen::Matrix3d C_ref_to_body = Eigen::Matrix3d::Identity();  ///< sensed attitude
   Eigen::Vector3d omega_body_rad_s = Eigen::Vector3d::Zero();     ///< [rad/s] sensed body rate
   Eigen::Vector3d omega_cmd_body_rad_s = Eigen::Vector3d::Zero(); ///< [rad/s] commanded body rate
   double dynamic_pressure_Pa = 0.0;                               ///< [Pa] q for the schedule
@@ -81,9 +81,9 @@ class Autopilot {
   /// Moment demands for the current commanded and sensed state.
   AutopilotOutput demand(const AutopilotInputs& in) const;
 
-  /// [rad] rotation vector theta_err of C_cmd_from_body = C_cmd_from_ref C_body_from_ref^T.
-  static Eigen::Vector3d attitude_error(const Eigen::Matrix3d& C_cmd_from_ref,
-                                        const Eigen::Matrix3d& C_body_from_ref);
+  /// [rad] rotation vector theta_err of C_body_to_cmd = C_ref_to_cmd C_ref_to_body^T.
+  static Eigen::Vector3d attitude_error(const Eigen::Matrix3d& C_ref_to_cmd,
+                                        const Eigen::Matrix3d& C_ref_to_body);
 
   /// Gains at q [Pa]: [N m/rad] and [N m s/rad], [roll, pitch, yaw].
   Eigen::Vector3d attitude_gains(double dynamic_pressure_Pa) const;

@@ -9,9 +9,9 @@ AeroLoads ConstantAero::loads(const AirData& air, const Eigen::Vector3d& omega_b
   AeroLoads out;
   const double qS = air.dynamic_pressure_Pa * p_.reference_area_m2;
   if (qS == 0.0) return out;
-  const Eigen::Matrix3d C_body_from_wind = C_wind_from_body(air.alpha_rad, air.beta_rad).transpose();
+  const Eigen::Matrix3d C_wind_to_body = C_body_to_wind(air.alpha_rad, air.beta_rad).transpose();
   const Eigen::Vector3d F_wind(-p_.CD, 0.0, -p_.CL);
-  out.F_body_N = qS * (C_body_from_wind * F_wind + Eigen::Vector3d(0.0, p_.CY, 0.0));
+  out.F_body_N = qS * (C_wind_to_body * F_wind + Eigen::Vector3d(0.0, p_.CY, 0.0));
 
   const double V = std::max(air.airspeed_m_s, p_.min_airspeed_m_s);
   const double b = p_.reference_span_m;

@@ -5,7 +5,7 @@
 //
 // Forces: drag opposite the air-relative velocity and lift normal to it in
 // the plane of symmetry (wind axes), side force along body y:
-//   F_body = q S ( C_body_from_wind [-C_D, 0, -C_L] + [0, C_Y, 0] )
+//   F_body = q S ( C_wind_to_body [-C_D, 0, -C_L] + [0, C_Y, 0] )
 // Moments about the moment reference centre (MRC), body axes (eq. 28-30 with
 // only basic and damping terms):
 //   l = q S b (C_l + C_lp p b/2V + C_lr r b/2V)

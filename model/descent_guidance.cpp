@@ -120,7 +120,7 @@ DescentGuidanceCommand DescentGuidance::command(const DescentGuidanceInputs& in,
   DescentGuidanceCommand c;
   c.bank_rad = limit * std::clamp(sign * mu_energy + mu_heading, -p_.max_bank_rad, p_.max_bank_rad);
   c.alpha_rad = p_.alpha_rad.at(in.mach) - s.load_ramp * p_.alpha_relief_rad;
-  c.C_body_from_ned = C_body_from_ned(c.alpha_rad, c.bank_rad, in.v_air_ned_m_s);
+  c.C_ned_to_body = C_ned_to_body(c.alpha_rad, c.bank_rad, in.v_air_ned_m_s);
   c.range_to_go_m = s.range_to_go_m;
   c.glide_range_m = s.glide_range_m;
   c.bearing_to_target_rad = s.bearing_rad;
@@ -167,7 +167,7 @@ BankSide DescentGuidance::bank_side_toward_target(const DescentGuidanceInputs& i
   return g_bank_reversal(in, BankSide::kRight) >= p_.reversal_deadband_rad ? BankSide::kRight : BankSide::kLeft;
 }
 
-Eigen::Matrix3d DescentGuidance::C_body_from_ned(double alpha_rad, double bank_rad, const Eigen::Vector3d& v_ned_m_s) {
+Eigen::Matrix3d DescentGuidance::C_ned_to_body(double alpha_rad, double bank_rad, const Eigen::Vector3d& v_ned_m_s) {
   const double gamma_rad = std::atan2(-v_ned_m_s.z(), std::hypot(v_ned_m_s.x(), v_ned_m_s.y()));
   const double chi_rad = std::atan2(v_ned_m_s.y(), v_ned_m_s.x());
   return frame_rotation(2, alpha_rad) * frame_rotation(1, bank_rad) * frame_rotation(2, gamma_rad) *

@@ -32,7 +32,7 @@
 //   Alpha is not lowered for heat flux: less lift would steepen the descent.
 //   Attitude (beta = 0): with gamma, chi the flight-path angle and heading of
 //   the air-relative velocity v_air_ned,
-//     C_body_from_ned = R2(alpha) R1(mu) R2(gamma) R3(chi)           (model/rotation.h)
+//     C_ned_to_body = R2(alpha) R1(mu) R2(gamma) R3(chi)           (model/rotation.h)
 //   positive bank = right wing down (lift tilted to the right, turning right).
 //
 // Mode (explicit argument): BankSide s, the side of the energy bank. Bank
@@ -59,7 +59,7 @@
 // [m/s] (attitude, so that alpha is the angle of attack); Mach [-]; the current
 // L/D estimate [-]; the load factor n = |F_aero| / (m g0) [-]; the stagnation
 // heat flux [W/m^2].
-// Outputs (DescentGuidanceCommand): alpha_cmd, bank_cmd [rad], C_body_from_ned,
+// Outputs (DescentGuidanceCommand): alpha_cmd, bank_cmd [rad], C_ned_to_body,
 // and the intermediate signals (range to go, glide range, bearing, heading
 // error, limit factor) for logging.
 //
@@ -127,7 +127,7 @@ struct DescentGuidanceInputs {
 struct DescentGuidanceCommand {
   double alpha_rad = 0.0;                                     ///< [rad] commanded angle of attack
   double bank_rad = 0.0;                                      ///< [rad] commanded bank, > 0 right wing down
-  Eigen::Matrix3d C_body_from_ned = Eigen::Matrix3d::Identity();  ///< commanded attitude (beta = 0)
+  Eigen::Matrix3d C_ned_to_body = Eigen::Matrix3d::Identity();  ///< commanded attitude (beta = 0)
   double range_to_go_m = 0.0;                                 ///< [m] R_go
   double glide_range_m = 0.0;                                 ///< [m] s_glide with the wings level
   double bearing_to_target_rad = 0.0;                         ///< [rad] psi_T from north towards east
@@ -183,7 +183,7 @@ class DescentGuidance {
   double glide_range_m(double altitude_m, double speed_m_s, double lift_to_drag) const;
 
   /// R2(alpha) R1(bank) R2(gamma) R3(chi) for the velocity v_ned [m/s] (beta = 0).
-  static Eigen::Matrix3d C_body_from_ned(double alpha_rad, double bank_rad, const Eigen::Vector3d& v_ned_m_s);
+  static Eigen::Matrix3d C_ned_to_body(double alpha_rad, double bank_rad, const Eigen::Vector3d& v_ned_m_s);
 
   const DescentGuidanceParameters& parameters() const { return p_; }
 

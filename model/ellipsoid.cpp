@@ -129,27 +129,27 @@ double Ellipsoid::altitude_above_ellipsoid_paper(const Eigen::Vector3d& r_ecef) 
   return r_ecef.norm() - radius_at_geocentric_latitude(geocentric_latitude(r_ecef));
 }
 
-Eigen::Matrix3d Ellipsoid::C_ned_from_ecef(double geodetic_latitude_rad, double longitude_rad) {
+Eigen::Matrix3d Ellipsoid::C_ecef_to_ned(double geodetic_latitude_rad, double longitude_rad) {
   const double sin_lat = std::sin(geodetic_latitude_rad);
   const double cos_lat = std::cos(geodetic_latitude_rad);
   const double sin_lon = std::sin(longitude_rad);
   const double cos_lon = std::cos(longitude_rad);
-  Eigen::Matrix3d C_ned_from_ecef;
-  C_ned_from_ecef << -sin_lat * cos_lon, -sin_lat * sin_lon, cos_lat,  // north
+  Eigen::Matrix3d C_ecef_to_ned;
+  C_ecef_to_ned << -sin_lat * cos_lon, -sin_lat * sin_lon, cos_lat,  // north
       -sin_lon, cos_lon, 0.0,                                          // east
       -cos_lat * cos_lon, -cos_lat * sin_lon, -sin_lat;                // down
-  return C_ned_from_ecef;
+  return C_ecef_to_ned;
 }
 
-Eigen::Matrix3d Ellipsoid::C_ecef_from_eci(double earth_rotation_angle_rad) {
+Eigen::Matrix3d Ellipsoid::C_eci_to_ecef(double earth_rotation_angle_rad) {
   // eq. 14: the ECEF axes are the ECI axes turned by +Omega_E t about Z.
   const double c = std::cos(earth_rotation_angle_rad);
   const double s = std::sin(earth_rotation_angle_rad);
-  Eigen::Matrix3d C_ecef_from_eci;
-  C_ecef_from_eci << c, s, 0.0,  //
+  Eigen::Matrix3d C_eci_to_ecef;
+  C_eci_to_ecef << c, s, 0.0,  //
       -s, c, 0.0,                //
       0.0, 0.0, 1.0;
-  return C_ecef_from_eci;
+  return C_eci_to_ecef;
 }
 
 }  // namespace rlvsim

@@ -30,7 +30,7 @@
 //   Paper eq. 13: R_phi = R_E / sqrt(1 + ((R_E / R_P)^2 - 1) sin^2(phi)),
 //     h_paper = |r| - R_phi (approximate altitude, see below).
 //   Paper eq. 14: Earth rotation angle theta_E = Omega_E t, so the longitude is
-//     atan2(Y_eci, X_eci) - Omega_E t and r_ecef = C_ecef_from_eci(theta_E) r_eci.
+//     atan2(Y_eci, X_eci) - Omega_E t and r_ecef = C_eci_to_ecef(theta_E) r_eci.
 //
 // Parameters (EarthConstants, config /earth/...): equatorial radius a = R_E
 //   [m] > 0 and flattening f in [0, 1); f = 0 is a sphere of radius R_E (the
@@ -106,14 +106,14 @@ class Ellipsoid {
   double altitude_above_ellipsoid_paper(const Eigen::Vector3d& r_ecef) const;
 
   /// Direction cosines from ECEF to the local North-East-Down frame at
-  /// geodetic latitude and longitude [rad]: v_ned = C_ned_from_ecef * v_ecef.
+  /// geodetic latitude and longitude [rad]: v_ned = C_ecef_to_ned * v_ecef.
   /// Rows are the north, east and down unit vectors in ECEF.
-  static Eigen::Matrix3d C_ned_from_ecef(double geodetic_latitude_rad, double longitude_rad);
+  static Eigen::Matrix3d C_ecef_to_ned(double geodetic_latitude_rad, double longitude_rad);
 
   /// Direction cosines from ECI to ECEF for the Earth rotation angle
   /// theta_E = Omega_E t [rad] (eq. 14): a rotation of the axes about Z by
-  /// +theta_E, r_ecef = C_ecef_from_eci * r_eci.
-  static Eigen::Matrix3d C_ecef_from_eci(double earth_rotation_angle_rad);
+  /// +theta_E, r_ecef = C_eci_to_ecef * r_eci.
+  static Eigen::Matrix3d C_eci_to_ecef(double earth_rotation_angle_rad);
 
  private:
   double a_m_;           ///< [m] equatorial radius

@@ -114,15 +114,15 @@ void Ins::derivatives(double t_s, std::span<const double> y, const Eigen::Vector
 }
 
 InsOutput Ins::sensed(double t_s, std::span<const double> y, const Eigen::Vector3d& true_specific_force_body,
-                      const Eigen::Matrix3d& C_ned_from_eci, EulerAngles angles) const {
+                      const Eigen::Matrix3d& C_eci_to_ned, EulerAngles angles) const {
   InsOutput out;
   out.omega_body = gyro_rate_.vec<3>(y);
   out.specific_force_body = has_accelerometer_lag() ? Eigen::Vector3d(accel_lag_.vec<3>(y))
                                                     : accelerometer_input(t_s, true_specific_force_body);
   const Quaternion q = nav_quaternion_.vec<4>(y);
   out.q_eci_to_body = q / q.norm();
-  out.C_body_from_eci = dcm_b_from_a(out.q_eci_to_body);
-  if (angles == EulerAngles::kCompute) out.euler_ned = euler321_from_dcm(out.C_body_from_eci * C_ned_from_eci.transpose());
+  out.C_eci_to_body = dcm_a_to_b(out.q_eci_to_body);
+  if (angles == EulerAngles::kCompute) out.euler_ned = euler321_from_dcm(out.C_eci_to_body * C_eci_to_ned.transpose());
   return out;
 }
 

@@ -14,14 +14,14 @@
 //   navigation      q_nav' = 1/2 [E(q_nav)] w_s + k (1 - |q_nav|^2) q_nav
 //                   (eq. 11 plus the norm-keeping term of model/rigid_body.h;
 //                    state "nav_quaternion" = q_nav, the sensed q_eci_to_body)
-//   attitude        C_body_from_ned = C_body_from_eci(q_nav / |q_nav|) C_ned_from_eci^T,
-//                   sensed Euler angles = 3-2-1 angles of C_body_from_ned.
+//   attitude        C_ned_to_body = C_eci_to_body(q_nav / |q_nav|) C_eci_to_ned^T,
+//                   sensed Euler angles = 3-2-1 angles of C_ned_to_body.
 // n_g and n_a are unit-variance SeededNoise channels (model/seeded_noise.h).
 //
 // Inputs: w = omega_body [rad/s], the true body rate relative to ECI in body
 // axes (what a strapdown gyro senses); f = specific_force_body [m/s^2], the true
 // non-gravitational acceleration (aero, thrust, RCS forces / mass) in body axes
-// at the IMU; t [s] for the noise; C_ned_from_eci for the Euler output.
+// at the IMU; t [s] for the noise; C_eci_to_ned for the Euler output.
 // Outputs (InsOutput): sensed omega_body, specific_force_body, q_eci_to_body
 // (normalised) and euler_ned [roll, pitch, yaw].
 //
@@ -89,7 +89,7 @@ struct InsOutput {
   Eigen::Vector3d omega_body = Eigen::Vector3d::Zero();           ///< [rad/s] sensed rate w.r.t. ECI, body axes
   Eigen::Vector3d specific_force_body = Eigen::Vector3d::Zero();  ///< [m/s^2] sensed specific force, body axes
   Quaternion q_eci_to_body = Quaternion(1.0, 0.0, 0.0, 0.0);      ///< [1] navigation attitude, normalised
-  Eigen::Matrix3d C_body_from_eci = Eigen::Matrix3d::Identity();  ///< dcm_b_from_a(q_eci_to_body), for the autopilot
+  Eigen::Matrix3d C_eci_to_body = Eigen::Matrix3d::Identity();  ///< dcm_a_to_b(q_eci_to_body), for the autopilot
   Eigen::Vector3d euler_ned = Eigen::Vector3d::Zero();            ///< [rad] roll, pitch, yaw (3-2-1) w.r.t. NED
 };
 
@@ -111,10 +111,10 @@ class Ins {
 
   /// Sensed signals from the state at t [s]. true_specific_force_body [m/s^2]
   /// is used only without a lag (the accelerometer is then algebraic);
-  /// C_ned_from_eci is the NED frame the Euler angles refer to; with
+  /// C_eci_to_ned is the NED frame the Euler angles refer to; with
   /// EulerAngles::kSkip (they are output only) euler_ned stays zero.
   InsOutput sensed(double t_s, std::span<const double> y, const Eigen::Vector3d& true_specific_force_body,
-                   const Eigen::Matrix3d& C_ned_from_eci, EulerAngles angles = EulerAngles::kCompute) const;
+                   const Eigen::Matrix3d& C_eci_to_ned, EulerAngles angles = EulerAngles::kCompute) const;
 
   /// Initial state with sensed = true at t0: gyro_rate = omega_body,
   /// gyro_rate_dot = 0, nav_quaternion = q_eci_to_body / |q|, accel_lag =

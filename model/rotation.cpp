@@ -18,20 +18,20 @@ Eigen::Matrix3d frame_rotation(int axis, double angle_rad) {
   return R;
 }
 
-Eigen::Matrix3d dcm_b_from_a(const Quaternion& q_in) {
+Eigen::Matrix3d dcm_a_to_b(const Quaternion& q_in) {
   const Quaternion q = q_in / q_in.norm();
   const double q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
   // Hamilton rotation matrix R(q) takes b components to a components
-  // (C_a_from_b); its transpose is C_b_from_a.
-  Eigen::Matrix3d C_a_from_b;
-  C_a_from_b << q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3, 2 * (q1 * q2 - q0 * q3), 2 * (q1 * q3 + q0 * q2),
+  // (C_b_to_a); its transpose is C_a_to_b.
+  Eigen::Matrix3d C_b_to_a;
+  C_b_to_a << q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3, 2 * (q1 * q2 - q0 * q3), 2 * (q1 * q3 + q0 * q2),
       2 * (q1 * q2 + q0 * q3), q0 * q0 - q1 * q1 + q2 * q2 - q3 * q3, 2 * (q2 * q3 - q0 * q1),
       2 * (q1 * q3 - q0 * q2), 2 * (q2 * q3 + q0 * q1), q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3;
-  return C_a_from_b.transpose();
+  return C_b_to_a.transpose();
 }
 
-Quaternion quaternion_from_dcm(const Eigen::Matrix3d& C_b_from_a) {
-  const Eigen::Matrix3d R = C_b_from_a.transpose();  // Hamilton matrix C_a_from_b
+Quaternion quaternion_from_dcm(const Eigen::Matrix3d& C_a_to_b) {
+  const Eigen::Matrix3d R = C_a_to_b.transpose();  // Hamilton matrix C_b_to_a
   const double tr = R.trace();
   // Shepperd: pick the largest of 4 q0^2, 4 q1^2, 4 q2^2, 4 q3^2 for stability.
   const double d[4] = {1 + tr, 1 + 2 * R(0, 0) - tr, 1 + 2 * R(1, 1) - tr, 1 + 2 * R(2, 2) - tr};

@@ -56,8 +56,8 @@ AeroLoads TabulatedRocketAero::loads(const AirData& air, const Eigen::Vector3d& 
   const double CD = coefficient(AeroCoefficient::kCD, air);
   const double CL = coefficient(AeroCoefficient::kCL, air);
   const double CY = coefficient(AeroCoefficient::kCY, air);
-  const Eigen::Matrix3d C_body_from_wind = C_wind_from_body(air.alpha_rad, air.beta_rad).transpose();
-  out.F_body_N = qS * (C_body_from_wind * Eigen::Vector3d(-CD, 0.0, -CL) + Eigen::Vector3d(0.0, CY, 0.0));
+  const Eigen::Matrix3d C_wind_to_body = C_body_to_wind(air.alpha_rad, air.beta_rad).transpose();
+  out.F_body_N = qS * (C_wind_to_body * Eigen::Vector3d(-CD, 0.0, -CL) + Eigen::Vector3d(0.0, CY, 0.0));
   const Eigen::Vector3d M_mrc_body(qS * p_.reference_span_m * coefficient(AeroCoefficient::kCl, air),
                                    qS * p_.reference_chord_m * coefficient(AeroCoefficient::kCm, air),
                                    qS * p_.reference_span_m * coefficient(AeroCoefficient::kCn, air));

@@ -11,7 +11,7 @@
 //   C_k = table_k(x_k),   x_k one of alpha, beta, alpha_t, Mach
 // Drag opposite the air-relative velocity and lift normal to it in the plane
 // of symmetry (wind axes), side force along body y, as model/constant_aero.h:
-//   F_body = q S ( C_body_from_wind [-C_D, 0, -C_L] + [0, C_Y, 0] )
+//   F_body = q S ( C_wind_to_body [-C_D, 0, -C_L] + [0, C_Y, 0] )
 // Moments about the moment reference centre (MRC), body axes:
 //   M_mrc = q S [b C_l, c C_m, b C_n]
 // transferred to the centre of mass (the DML README's "external cross product"):

@@ -45,9 +45,9 @@ double flight_path_angle(const Eigen::Vector3d& v_ned) {
 
 double velocity_heading(const Eigen::Vector3d& v_ned) { return std::atan2(v_ned.y(), v_ned.x()); }
 
-double bank_angle(const Eigen::Matrix3d& C_body_from_ned, double alpha_rad, double beta_rad) {
-  const Eigen::Matrix3d C_wind_from_ned = C_wind_from_body(alpha_rad, beta_rad) * C_body_from_ned;
-  return roll321_from_dcm(C_wind_from_ned);
+double bank_angle(const Eigen::Matrix3d& C_ned_to_body, double alpha_rad, double beta_rad) {
+  const Eigen::Matrix3d C_ned_to_wind = C_body_to_wind(alpha_rad, beta_rad) * C_ned_to_body;
+  return roll321_from_dcm(C_ned_to_wind);
 }
 
 }  // namespace rlvsim

@@ -12,7 +12,7 @@
 // Flight-path angle gamma = asin(-v_down / |v|) of the Earth-relative velocity.
 // Bank angle mu: the roll angle of the wind axes w.r.t. the local horizon,
 // i.e. the roll of the 3-2-1 Euler angles (heading chi, gamma, mu) of
-// C_wind_from_ned = C_wind_from_body(alpha, beta) C_body_from_ned.
+// C_ned_to_wind = C_body_to_wind(alpha, beta) C_ned_to_body.
 
 #include <Eigen/Dense>
 
@@ -48,6 +48,6 @@ double flight_path_angle(const Eigen::Vector3d& v_ned);
 double velocity_heading(const Eigen::Vector3d& v_ned);
 
 /// [rad] bank angle mu of the wind axes about the air-relative velocity.
-double bank_angle(const Eigen::Matrix3d& C_body_from_ned, double alpha_rad, double beta_rad);
+double bank_angle(const Eigen::Matrix3d& C_ned_to_body, double alpha_rad, double beta_rad);
 
 }  // namespace rlvsim

@@ -3,7 +3,7 @@
 // components against altitude in the geographic frame, plus an optional
 // vertical component. The geographic frame of section 2.4 (x north, y east)
 // is used here in its north-east-down form, v_wind_ned = [v_north, v_east, v_down].
-// The caller transforms it to ECI (C_eci_from_ned v_wind_ned) and forms the
+// The caller transforms it to ECI (C_ned_to_eci v_wind_ned) and forms the
 // air-relative velocity v_air = v_eci - Omega_E x r_eci - v_wind_eci.
 //
 // Profiles are shared 1-D Tables in geometric altitude [m] (model/table.h):

@@ -444,8 +444,8 @@ WingedBodyAeroResult WingedBodyAero::evaluate(Condition& ma, const AirData& air,
   const double qS = air.dynamic_pressure_Pa * p_.reference_area_m2;
   // Eq. 23: stability-axis force, then to body axes.
   const Eigen::Vector3d F_stability(-c.CD, c.CS, -c.CL);
-  const Eigen::Matrix3d C_body_from_stability = C_stability_from_body(ma.alpha_rad_).transpose();
-  out.loads.F_body_N = qS * (C_body_from_stability * F_stability);
+  const Eigen::Matrix3d C_stability_to_body = C_body_to_stability(ma.alpha_rad_).transpose();
+  out.loads.F_body_N = qS * (C_stability_to_body * F_stability);
   // Eq. 28-30 about the MRC, then transferred to the CM.
   const Eigen::Vector3d M_mrc_body(qS * p_.reference_span_m * c.Cl, qS * p_.reference_chord_m * c.Cm,
                                    qS * p_.reference_span_m * c.Cn);
@@ -462,7 +462,7 @@ double WingedBodyAero::cm_about_cm(double mach, double alpha_rad, const SurfaceD
   if (CD) *CD = c.CD;
   // Force coefficients in body axes (eq. 23 without q S) and their moment
   // about the CM: y component of (r_mrc - r_cm) x C_F, divided by c.
-  const Eigen::Vector3d CF_body = C_stability_from_body(alpha_rad).transpose() * Eigen::Vector3d(-c.CD, c.CS, -c.CL);
+  const Eigen::Vector3d CF_body = C_body_to_stability(alpha_rad).transpose() * Eigen::Vector3d(-c.CD, c.CS, -c.CL);
   const Eigen::Vector3d arm_body_m = p_.mrc_body_m - cm_body_m;
   return c.Cm + arm_body_m.cross(CF_body).y() / p_.reference_chord_m;
 }
@@ -477,9 +477,9 @@ WingedBodyLongitudinal WingedBodyAero::central_slopes(Group g, Condition& ma, do
 
 double WingedBodyAero::pitch_moment_slope_about_cm(double alpha_rad, const WingedBodyLongitudinal& slope,
                                                    const Eigen::Vector3d& cm_body_m) const {
-  // d/d(delta) of Cm + ((r_mrc - r_cm) x C_F).y / c, C_F = C_body_from_stability (-CD, CS, -CL):
+  // d/d(delta) of Cm + ((r_mrc - r_cm) x C_F).y / c, C_F = C_stability_to_body (-CD, CS, -CL):
   // the y component does not involve CS.
-  const Eigen::Vector3d dCF_body = C_stability_from_body(alpha_rad).transpose() * Eigen::Vector3d(-slope.CD, 0.0, -slope.CL);
+  const Eigen::Vector3d dCF_body = C_body_to_stability(alpha_rad).transpose() * Eigen::Vector3d(-slope.CD, 0.0, -slope.CL);
   const Eigen::Vector3d arm_body_m = p_.mrc_body_m - cm_body_m;
   return slope.Cm + arm_body_m.cross(dCF_body).y() / p_.reference_chord_m;
 }

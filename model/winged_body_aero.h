@@ -16,7 +16,7 @@
 //   da = w_outer (de_outer_left - de_outer_right)/2 + w_inner (de_inner_left - de_inner_right)/2
 // and the rudder dr = k_r (dr_left + dr_right).
 // Loads (eq. 23, 28-30):
-//   F_body = q S C_body_from_stability [-CD, CS, -CL],  C_body_from_stability = R2(-alpha)^T
+//   F_body = q S C_stability_to_body [-CD, CS, -CL],  C_stability_to_body = R2(-alpha)^T
 //   M_mrc  = q S [b Cl, c Cm, b Cn]  (body axes, about the moment reference centre)
 //   M_cm   = M_mrc + (r_mrc - r_cm) x F_body
 // CL, CD are stability-axis coefficients; the stability and body y axes

@@ -2,7 +2,7 @@
 // FlightEnvironment: the Earth, gravity, atmosphere and wind of a run, and the
 // evaluation of everything that depends only on the rigid-body state and
 // time (steps 2-5 and 7 of SixDofSystem's documented order):
-//   Earth rotation angle Omega_E t (eq. 14) -> C_ecef_from_eci; r_ecef;
+//   Earth rotation angle Omega_E t (eq. 14) -> C_eci_to_ecef; r_ecef;
 //   geodetic latitude, longitude, altitude (eq. 12-13, exact inverse);
 //   v_rel_eci = v_eci - Omega_E x r_eci; v_ned; Euler angles w.r.t. NED;
 //   atmosphere(h); wind_ned(h); v_air_body (section 3.4); air data;
@@ -38,7 +38,7 @@ class FlightEnvironment {
   /// air-relative velocity and air data that depend on it) after evaluate():
   /// for the point mass, whose attitude is a function of the position and
   /// velocity (the guidance), not a state.
-  void apply_attitude(FlightSignals& s, const Eigen::Matrix3d& C_body_from_eci) const;
+  void apply_attitude(FlightSignals& s, const Eigen::Matrix3d& C_eci_to_body) const;
 
   /// NaN injection for reliability tests (config "fault"), applied by
   /// evaluate() from fault.time_s on.

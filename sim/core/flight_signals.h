@@ -23,10 +23,10 @@ struct FlightSignals {
   double mass_kg = 0.0;                             ///< [kg]
 
   // Frames.
-  Eigen::Matrix3d C_body_from_eci = Eigen::Matrix3d::Identity();
-  Eigen::Matrix3d C_ecef_from_eci = Eigen::Matrix3d::Identity();
-  Eigen::Matrix3d C_ned_from_ecef = Eigen::Matrix3d::Identity();
-  Eigen::Matrix3d C_body_from_ned = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d C_eci_to_body = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d C_eci_to_ecef = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d C_ecef_to_ned = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d C_ned_to_body = Eigen::Matrix3d::Identity();
 
   // Position and Earth-relative motion.
   Eigen::Vector3d r_ecef = Eigen::Vector3d::Zero();      ///< [m]

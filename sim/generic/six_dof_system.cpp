@@ -117,7 +117,7 @@ RhsStatus SixDofSystem::evaluate(double t, std::span<const double> y, FlightSign
 
   // 8. Derivatives: eq. 8 (translation in ECI), eq. 11, eq. 27.
   rigid_.position_eci.vec<3>(ydot) = s.v_eci;
-  rigid_.velocity_eci.vec<3>(ydot) = s.C_body_from_eci.transpose() * s.specific_force_body + s.a_grav_eci;
+  rigid_.velocity_eci.vec<3>(ydot) = s.C_eci_to_body.transpose() * s.specific_force_body + s.a_grav_eci;
   rigid_.q_eci_to_body.vec<4>(ydot) = attitude_rate(q_raw, s.omega_body, config_.quaternion_norm_gain_1_s);
   rigid_.omega_body.vec<3>(ydot) = angular_acceleration_body(inertia, s.omega_body, s.M_total_cm_body);
   rigid_.mass.scalar(ydot) = mass_rate_kg_s;
@@ -194,18 +194,18 @@ std::vector<double> SixDofSystem::initial_state() const {
   // At t = 0 the ECI frame coincides with ECEF (section 2.2, eq. 14).
   const Eigen::Vector3d r_ecef = environment_.ellipsoid().ecef_from_geodetic(
       Ellipsoid::Geodetic{ic.latitude_rad, ic.longitude_rad, ic.altitude_m});
-  const Eigen::Matrix3d C_ned_from_eci = Ellipsoid::C_ned_from_ecef(ic.latitude_rad, ic.longitude_rad);
+  const Eigen::Matrix3d C_eci_to_ned = Ellipsoid::C_ecef_to_ned(ic.latitude_rad, ic.longitude_rad);
   const Eigen::Vector3d r_eci = r_ecef;
-  const Eigen::Vector3d v_eci = C_ned_from_eci.transpose() * ic.velocity_ned_m_s + omega_earth_eci_.cross(r_eci);
-  const Eigen::Matrix3d C_body_from_ned =
+  const Eigen::Vector3d v_eci = C_eci_to_ned.transpose() * ic.velocity_ned_m_s + omega_earth_eci_.cross(r_eci);
+  const Eigen::Matrix3d C_ned_to_body =
       dcm_from_euler321(ic.euler_ned_rad.x(), ic.euler_ned_rad.y(), ic.euler_ned_rad.z());
-  const Eigen::Matrix3d C_body_from_eci = C_body_from_ned * C_ned_from_eci;
+  const Eigen::Matrix3d C_eci_to_body = C_ned_to_body * C_eci_to_ned;
   Eigen::Vector3d omega_body = ic.omega_body_rad_s;
-  if (ic.omega_relative_to == "ecef") omega_body += C_body_from_eci * omega_earth_eci_;
+  if (ic.omega_relative_to == "ecef") omega_body += C_eci_to_body * omega_earth_eci_;
 
   rigid_.position_eci.vec<3>(ys) = r_eci;
   rigid_.velocity_eci.vec<3>(ys) = v_eci;
-  rigid_.q_eci_to_body.vec<4>(ys) = quaternion_from_dcm(C_body_from_eci);
+  rigid_.q_eci_to_body.vec<4>(ys) = quaternion_from_dcm(C_eci_to_body);
   rigid_.omega_body.vec<3>(ys) = omega_body;
   rigid_.mass.scalar(ys) = propulsion_ ? propulsion_->ignition_mass_kg(0) : config_.vehicle.mass_kg;
   return y;

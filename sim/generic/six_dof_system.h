@@ -7,10 +7,10 @@
 // in this fixed order (JSBSim's FGPropagate order, made pure):
 //   1. state blocks -> r_eci, v_eci, q_eci_to_body, omega_body, m
 //   (2.-5. and 7. are FlightEnvironment::evaluate, shared with the mission)
-//   2. Earth rotation angle Omega_E t (eq. 14): C_ecef_from_eci; r_ecef;
+//   2. Earth rotation angle Omega_E t (eq. 14): C_eci_to_ecef; r_ecef;
 //      geodetic latitude, longitude, altitude (eq. 12-13, exact WGS-84 inverse)
-//   3. v_rel_eci = v_eci - Omega_E x r_eci; v_ned = C_ned_from_ecef C_ecef_from_eci v_rel_eci
-//   4. atmosphere(h), wind_ned(h); v_air_body = C_body_from_ned (v_ned - v_wind_ned) (section 3.4)
+//   3. v_rel_eci = v_eci - Omega_E x r_eci; v_ned = C_ecef_to_ned C_eci_to_ecef v_rel_eci
+//   4. atmosphere(h), wind_ned(h); v_air_body = C_ned_to_body (v_ned - v_wind_ned) (section 3.4)
 //   5. air data (alpha, beta, Mach, q)
 //   6. aerodynamic force and moment about the CM
 //   7. gravitation a_grav_eci (eq. 15)

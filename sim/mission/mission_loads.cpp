@@ -83,7 +83,7 @@ AeroLoads MissionLoads::winged_body_symmetric(const AirData& air, const SurfaceC
   const double qS = air.dynamic_pressure_Pa * wb.reference_area_m2;
   AeroLoads out;
   // Eq. 23 with CS = 0, then the moment about the MRC transferred to the CM.
-  out.F_body_N = qS * (C_stability_from_body(air.alpha_rad).transpose() * Eigen::Vector3d(-c.CD, 0.0, -c.CL));
+  out.F_body_N = qS * (C_body_to_stability(air.alpha_rad).transpose() * Eigen::Vector3d(-c.CD, 0.0, -c.CL));
   out.M_cm_body_N_m = Eigen::Vector3d(0.0, qS * wb.reference_chord_m * c.Cm, 0.0) +
                      (wb.mrc_body_m - cm).cross(out.F_body_N);
   return out;

@@ -31,7 +31,7 @@ Eigen::Vector3d booster_acceleration_eci(const FlightEnvironment& environment, c
 }
 
 void MissionOutputSignals::locate_booster(MissionSignals& s) const {
-  const Eigen::Vector3d rb_ecef = s.flight.C_ecef_from_eci * s.booster_r_eci;
+  const Eigen::Vector3d rb_ecef = s.flight.C_eci_to_ecef * s.booster_r_eci;
   if (rb_ecef.norm() > Ellipsoid::kMinimumRadius_m) {
     s.booster_geodetic = environment_.ellipsoid().geodetic_from_ecef(rb_ecef);
     s.booster_altitude_m = s.booster_geodetic.altitude_m;
@@ -47,7 +47,7 @@ void MissionOutputSignals::derive(std::span<const double> y, MissionSignals& s) 
   s.downrange_m = gr.downrange_m;
   s.crossrange_m = gr.crossrange_m;
   s.flight_path_angle_rad = flight_path_angle(f.v_ned);
-  s.bank_angle_rad = bank_angle(f.C_body_from_ned, f.air.alpha_rad, f.air.beta_rad);
+  s.bank_angle_rad = bank_angle(f.C_ned_to_body, f.air.alpha_rad, f.air.beta_rad);
   if (stack_attached(s.phase)) locate_booster(s);  // evaluate() locates it once it flies alone
   s.booster_downrange_m = track_.range(s.booster_geodetic.latitude_rad, s.booster_geodetic.longitude_rad).downrange_m;
 }

@@ -60,7 +60,7 @@ struct MissionSignals {
   MassPropertiesState mass_properties;
   SolidMotorOutput motor;
   InsOutput ins;
-  Eigen::Matrix3d C_cmd_body_from_eci = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d C_eci_to_cmd_body = Eigen::Matrix3d::Identity();
   DescentGuidanceInputs descent_inputs;    ///< what the descent guidance saw (winged body)
   DescentGuidanceCommand descent_command;  ///< what it commanded (the bank-reversal g reads its heading error)
   double alpha_cmd_rad = 0.0, bank_cmd_rad = 0.0;

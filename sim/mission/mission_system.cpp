@@ -157,7 +157,7 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
   // 1. Rigid-body state and environment.
   const Quaternion q_raw = read_rigid_body_state(rigid_, t, y, f);
   if (!environment_.evaluate(f, angles)) return RhsStatus::kFatal;
-  const Eigen::Matrix3d C_ned_from_eci = f.C_ned_from_ecef * f.C_ecef_from_eci;
+  const Eigen::Matrix3d C_eci_to_ned = f.C_ecef_to_ned * f.C_eci_to_ecef;
   const double qbar = f.air.dynamic_pressure_Pa;
   read_state_signals(y, s);
   if (what == Evaluation::kKinematics || what == Evaluation::kEventStates) {
@@ -178,7 +178,7 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
   const Eigen::Vector3d& cm = s.mass_properties.cm_body_m;
 
   // 3. Sensors (rates and attitude from the INS states; no algebraic loop).
-  s.ins = ins_.sensed(t, y, f.specific_force_body, C_ned_from_eci, angles);
+  s.ins = ins_.sensed(t, y, f.specific_force_body, C_eci_to_ned, angles);
 
   // 4. Propulsion and loads, all from the state (achieved deflections are
   //    actuator states), so the control laws below see this instant's loads.
@@ -215,7 +215,7 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
   // Rates relative to the air, for the winged body's loads and its trim feedforward.
   std::optional<WingedBodyFlightLoads> winged_body_flight;  // after separation
   Eigen::Vector3d omega_air_body = Eigen::Vector3d::Zero();
-  if (!stacked) omega_air_body = f.omega_body - f.C_body_from_eci * environment_.omega_earth_eci();
+  if (!stacked) omega_air_body = f.omega_body - f.C_eci_to_body * environment_.omega_earth_eci();
   if (stacked && what == Evaluation::kEvents) {
     // No g-function and no command reads these (Evaluation::kEvents).
     constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -253,13 +253,13 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
     const AscentGuidanceMode gm = mode_.phase == MissionPhase::kPitchProgram || mode_.phase == MissionPhase::kCoast
                                       ? AscentGuidanceMode::kPitchProgram
                                       : AscentGuidanceMode::kVerticalRise;
-    s.C_cmd_body_from_eci =
-        ascent_guidance_.C_body_from_eci_commanded(s.time_since_liftoff_s, f.geodetic.altitude_m, launch_frame_, gm);
+    s.C_eci_to_cmd_body =
+        ascent_guidance_.C_eci_to_body_commanded(s.time_since_liftoff_s, f.geodetic.altitude_m, launch_frame_, gm);
     // Commanded body rate of the steering programme, fed to the autopilot so
     // that its rate loop does not oppose the programmed turn.
     if (!on_pad) {
       s.omega_cmd_body = ascent_guidance_.omega_body_commanded(s.time_since_liftoff_s, f.geodetic.altitude_m,
-                                                               launch_frame_, gm, s.C_cmd_body_from_eci);
+                                                               launch_frame_, gm, s.C_eci_to_cmd_body);
     }
   } else {
     s.descent_inputs = descent_inputs(s);
@@ -267,13 +267,13 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
     const DescentGuidanceCommand& cmd = s.descent_command;
     s.alpha_cmd_rad = cmd.alpha_rad;
     s.bank_cmd_rad = cmd.bank_rad;
-    s.C_cmd_body_from_eci = cmd.C_body_from_ned * C_ned_from_eci;
+    s.C_eci_to_cmd_body = cmd.C_ned_to_body * C_eci_to_ned;
   }
 
   // 6. Autopilot.
   AutopilotInputs ap;
-  ap.C_cmd_from_ref = s.C_cmd_body_from_eci;
-  ap.C_body_from_ref = s.ins.C_body_from_eci;
+  ap.C_ref_to_cmd = s.C_eci_to_cmd_body;
+  ap.C_ref_to_body = s.ins.C_eci_to_body;
   ap.omega_body_rad_s = s.ins.omega_body;
   ap.omega_cmd_body_rad_s = s.omega_cmd_body;
   ap.dynamic_pressure_Pa = qbar;
@@ -331,7 +331,7 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
     rigid_.q_eci_to_body.vec<4>(ydot) = attitude_rate(q_raw, f.omega_body, config_.quaternion_norm_gain_1_s);
     rigid_.omega_body.vec<3>(ydot).setZero();
   } else {
-    rigid_.velocity_eci.vec<3>(ydot) = f.C_body_from_eci.transpose() * f.specific_force_body + f.a_grav_eci;  // eq. 8
+    rigid_.velocity_eci.vec<3>(ydot) = f.C_eci_to_body.transpose() * f.specific_force_body + f.a_grav_eci;  // eq. 8
     rigid_.q_eci_to_body.vec<4>(ydot) = attitude_rate(q_raw, f.omega_body, config_.quaternion_norm_gain_1_s);  // eq. 11
     rigid_.omega_body.vec<3>(ydot) =
         angular_acceleration_body(s.mass_properties.inertia, f.omega_body, f.M_total_cm_body);  // eq. 27
@@ -501,20 +501,20 @@ std::vector<double> MissionSystem::initial_state() const {
   std::span<double> ys(y);
   const Eigen::Vector3d& omega_e = environment_.omega_earth_eci();
   const Eigen::Vector3d r_eci = launch_frame_.origin_eci();  // ECI = ECEF at t = 0
-  const Eigen::Matrix3d C_ned_from_eci = Ellipsoid::C_ned_from_ecef(ic.latitude_rad, ic.longitude_rad);
-  const Eigen::Vector3d v_eci = C_ned_from_eci.transpose() * ic.velocity_ned_m_s + omega_e.cross(r_eci);
+  const Eigen::Matrix3d C_eci_to_ned = Ellipsoid::C_ecef_to_ned(ic.latitude_rad, ic.longitude_rad);
+  const Eigen::Vector3d v_eci = C_eci_to_ned.transpose() * ic.velocity_ned_m_s + omega_e.cross(r_eci);
   // The vehicle stands on the pad in the attitude of the vertical rise of the
   // steering program (so the autopilot starts with no attitude error).
-  Eigen::Matrix3d C_body_from_eci = ascent_guidance_.C_body_from_eci_commanded(
+  Eigen::Matrix3d C_eci_to_body = ascent_guidance_.C_eci_to_body_commanded(
       0.0, ic.altitude_m, launch_frame_, AscentGuidanceMode::kVerticalRise);
   // Dispersions (sim/config/sim_config.h): attitude and rate offsets from that pad state.
   if (!ic.attitude_offset_rad.isZero(0.0)) {
-    C_body_from_eci = dcm_from_euler321(ic.attitude_offset_rad.x(), ic.attitude_offset_rad.y(),
-                                        ic.attitude_offset_rad.z()) * C_body_from_eci;
+    C_eci_to_body = dcm_from_euler321(ic.attitude_offset_rad.x(), ic.attitude_offset_rad.y(),
+                                        ic.attitude_offset_rad.z()) * C_eci_to_body;
   }
-  Eigen::Vector3d omega_body = C_body_from_eci * omega_e;  // at rest on the rotating Earth
+  Eigen::Vector3d omega_body = C_eci_to_body * omega_e;  // at rest on the rotating Earth
   if (!ic.omega_offset_body_rad_s.isZero(0.0)) omega_body += ic.omega_offset_body_rad_s;
-  const Quaternion q = quaternion_from_dcm(C_body_from_eci);
+  const Quaternion q = quaternion_from_dcm(C_eci_to_body);
   rigid_.position_eci.vec<3>(ys) = r_eci;
   rigid_.velocity_eci.vec<3>(ys) = v_eci;
   rigid_.q_eci_to_body.vec<4>(ys) = q;
@@ -523,7 +523,7 @@ std::vector<double> MissionSystem::initial_state() const {
   rigid_.mass.scalar(ys) = m0.mass_kg;
   heating_.initial_state(ys);
   // On the pad the accelerometers sense the reaction to gravity.
-  const Eigen::Vector3d f_body = -(C_body_from_eci * environment_.gravity().acceleration_eci(r_eci));
+  const Eigen::Vector3d f_body = -(C_eci_to_body * environment_.gravity().acceleration_eci(r_eci));
   ins_.initial_state(ys, q, omega_body, f_body);
   booster_position_eci_.vec<3>(ys) = r_eci;
   booster_velocity_eci_.vec<3>(ys) = v_eci;

@@ -212,7 +212,7 @@ RhsStatus PointMassMissionSystem::evaluate(double t, std::span<const double> y, 
   f.mass_kg = blocks_.mass.scalar(y);
   // The Euler angles of the attitude the state does not have: apply_attitude() sets them.
   if (!environment_.evaluate(f, EulerAngles::kSkip)) return RhsStatus::kFatal;
-  const Eigen::Matrix3d C_ned_from_eci = f.C_ned_from_ecef * f.C_ecef_from_eci;
+  const Eigen::Matrix3d C_eci_to_ned = f.C_ecef_to_ned * f.C_eci_to_ecef;
 
   // 2. Mass properties (the CM, for the trim).
   s.mass_properties = stacked ? stack_mass_.evaluate(t, f.mass_kg) : winged_body_mass_.evaluate(t, f.mass_kg);
@@ -224,21 +224,21 @@ RhsStatus PointMassMissionSystem::evaluate(double t, std::span<const double> y, 
     const AscentGuidanceMode gm = mode_.phase == MissionPhase::kPitchProgram || mode_.phase == MissionPhase::kCoast
                                       ? AscentGuidanceMode::kPitchProgram
                                       : AscentGuidanceMode::kVerticalRise;
-    s.C_cmd_body_from_eci =
-        ascent_guidance_.C_body_from_eci_commanded(s.time_since_liftoff_s, f.geodetic.altitude_m, launch_frame_, gm);
-    s.omega_cmd_body = on_pad ? Eigen::Vector3d(s.C_cmd_body_from_eci * environment_.omega_earth_eci())
+    s.C_eci_to_cmd_body =
+        ascent_guidance_.C_eci_to_body_commanded(s.time_since_liftoff_s, f.geodetic.altitude_m, launch_frame_, gm);
+    s.omega_cmd_body = on_pad ? Eigen::Vector3d(s.C_eci_to_cmd_body * environment_.omega_earth_eci())
                               : ascent_guidance_.omega_body_commanded(s.time_since_liftoff_s, f.geodetic.altitude_m,
-                                                                      launch_frame_, gm, s.C_cmd_body_from_eci);
+                                                                      launch_frame_, gm, s.C_eci_to_cmd_body);
   } else {
     s.descent_inputs = descent_inputs(s);
     s.descent_command = descent_guidance_.command(s.descent_inputs, mode_.bank_side);
     const DescentGuidanceCommand& cmd = s.descent_command;
     s.alpha_cmd_rad = cmd.alpha_rad;
     s.bank_cmd_rad = cmd.bank_rad;
-    s.C_cmd_body_from_eci = cmd.C_body_from_ned * C_ned_from_eci;
+    s.C_eci_to_cmd_body = cmd.C_ned_to_body * C_eci_to_ned;
     s.omega_cmd_body.setZero();  // the point mass has no rotational state
   }
-  environment_.apply_attitude(f, s.C_cmd_body_from_eci);
+  environment_.apply_attitude(f, s.C_eci_to_cmd_body);
   f.omega_body = s.omega_cmd_body;
 
   // 4. Trimmed loads (the event functions need none of them: untrimmed).
@@ -260,7 +260,7 @@ RhsStatus PointMassMissionSystem::evaluate(double t, std::span<const double> y, 
   if (on_pad || landed) {
     blocks_.velocity_eci.vec<3>(ydot) = environment_.omega_earth_eci().cross(f.v_eci);  // held down, moving with the Earth
   } else {
-    blocks_.velocity_eci.vec<3>(ydot) = f.C_body_from_eci.transpose() * f.specific_force_body + f.a_grav_eci;
+    blocks_.velocity_eci.vec<3>(ydot) = f.C_eci_to_body.transpose() * f.specific_force_body + f.a_grav_eci;
   }
   blocks_.mass.scalar(ydot) = stacked ? -s.motor.mdot_kg_s : 0.0;
   heating_.derivatives(f.atmosphere.density_kg_m3, f.air.airspeed_m_s, ydot);
@@ -364,9 +364,9 @@ std::vector<double> PointMassMissionSystem::initial_state() const {
   std::vector<double> y(layout_.size(), 0.0);
   std::span<double> ys(y);
   const Eigen::Vector3d r_eci = launch_frame_.origin_eci();  // ECI = ECEF at t = 0
-  const Eigen::Matrix3d C_ned_from_eci = Ellipsoid::C_ned_from_ecef(ic.latitude_rad, ic.longitude_rad);
+  const Eigen::Matrix3d C_eci_to_ned = Ellipsoid::C_ecef_to_ned(ic.latitude_rad, ic.longitude_rad);
   const Eigen::Vector3d v_eci =
-      C_ned_from_eci.transpose() * ic.velocity_ned_m_s + environment_.omega_earth_eci().cross(r_eci);
+      C_eci_to_ned.transpose() * ic.velocity_ned_m_s + environment_.omega_earth_eci().cross(r_eci);
   blocks_.position_eci.vec<3>(ys) = r_eci;
   blocks_.velocity_eci.vec<3>(ys) = v_eci;
   blocks_.mass.scalar(ys) = stack_mass_.evaluate(0.0, 0.0).mass_kg;

@@ -66,7 +66,7 @@ TEST_CASE("the steering table interpolates linearly between breakpoints and hold
 
 TEST_CASE("pitch 90 deg puts body x along the local up of the launch point") {
   const AscentGuidance g(simple_program());
-  const Eigen::Matrix3d C = g.C_body_from_eci_commanded(3.0, 50.0, sriharikota(90.0 * kDeg),
+  const Eigen::Matrix3d C = g.C_eci_to_body_commanded(3.0, 50.0, sriharikota(90.0 * kDeg),
                                                         AscentGuidanceMode::kVerticalRise);
   const Eigen::Vector3d x_body_eci = C.transpose() * Eigen::Vector3d::UnitX();
   const Eigen::Vector3d up(std::cos(kLat) * std::cos(kLon), std::cos(kLat) * std::sin(kLon), std::sin(kLat));
@@ -75,7 +75,7 @@ TEST_CASE("pitch 90 deg puts body x along the local up of the launch point") {
 
 TEST_CASE("at pitch 60 deg due east body x is 60 deg above the horizon towards east and the right wing points south") {
   const AscentGuidance g(simple_program());
-  const Eigen::Matrix3d C = g.C_body_from_eci_commanded(30.0, 3000.0, sriharikota(90.0 * kDeg),
+  const Eigen::Matrix3d C = g.C_eci_to_body_commanded(30.0, 3000.0, sriharikota(90.0 * kDeg),
                                                         AscentGuidanceMode::kPitchProgram);
   const Eigen::Vector3d up(std::cos(kLat) * std::cos(kLon), std::cos(kLat) * std::sin(kLon), std::sin(kLat));
   const Eigen::Vector3d east(-std::sin(kLon), std::cos(kLon), 0.0);
@@ -88,9 +88,9 @@ TEST_CASE("at pitch 60 deg due east body x is 60 deg above the horizon towards e
 TEST_CASE("launch NED relabelled from LPI is the NED frame of the launch point for any azimuth") {
   for (double azimuth_deg : {90.0, 100.0, 225.0}) {
     const LaunchFrame f = sriharikota(azimuth_deg * kDeg);
-    const Eigen::Matrix3d C_ned_from_eci =
-        AscentGuidance::C_launch_ned_from_lpi(f.azimuth_rad()) * f.C_lpi_from_eci();
-    CHECK((C_ned_from_eci - Ellipsoid::C_ned_from_ecef(kLat, kLon)).norm() < kTol);
+    const Eigen::Matrix3d C_eci_to_ned =
+        AscentGuidance::C_lpi_to_launch_ned(f.azimuth_rad()) * f.C_eci_to_lpi();
+    CHECK((C_eci_to_ned - Ellipsoid::C_ecef_to_ned(kLat, kLon)).norm() < kTol);
   }
 }
 
@@ -107,8 +107,8 @@ TEST_CASE("the vertical rise holds the table's attitude at its end and its g-fun
   CHECK(g.g_end_of_vertical_rise(6.0, 10.0) == 0.0);
   CHECK(g.g_end_of_vertical_rise(8.0, 10.0) == doctest::Approx(2.0));
   // Continuity at the switch: both modes give the same attitude at 6 s.
-  CHECK((g.C_body_from_launch_ned(6.0, 0.0, AscentGuidanceMode::kVerticalRise) -
-         g.C_body_from_launch_ned(6.0, 0.0, AscentGuidanceMode::kPitchProgram)).norm() < kTol);
+  CHECK((g.C_launch_ned_to_body(6.0, 0.0, AscentGuidanceMode::kVerticalRise) -
+         g.C_launch_ned_to_body(6.0, 0.0, AscentGuidanceMode::kPitchProgram)).norm() < kTol);
 }
 
 TEST_CASE("an altitude schedule reads the table at the altitude and ignores the time") {

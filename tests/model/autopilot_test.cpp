@@ -46,8 +46,8 @@ AutopilotParameters params() {
 TEST_CASE("zero attitude error and zero rate give zero demand") {
   const Autopilot ap(params());
   AutopilotInputs in;
-  in.C_cmd_from_ref = dcm_from_euler321(0.1, 0.4, 1.2);
-  in.C_body_from_ref = in.C_cmd_from_ref;
+  in.C_ref_to_cmd = dcm_from_euler321(0.1, 0.4, 1.2);
+  in.C_ref_to_body = in.C_ref_to_cmd;
   in.dynamic_pressure_Pa = 5000.0;
   const AutopilotOutput out = ap.demand(in);
   CHECK(out.attitude_error_body_rad.norm() < kTol);
@@ -60,21 +60,21 @@ TEST_CASE("a positive pitch, roll or yaw error gives a positive demand on that a
   in.dynamic_pressure_Pa = 0.0;  // gains 100, 1000, 2000 N m/rad
   const double d = 0.1;
   // Commanded nose 0.1 rad above the sensed pitch of 0.3 rad.
-  in.C_body_from_ref = dcm_from_euler321(0.0, 0.3, 0.0);
-  in.C_cmd_from_ref = dcm_from_euler321(0.0, 0.3 + d, 0.0);
+  in.C_ref_to_body = dcm_from_euler321(0.0, 0.3, 0.0);
+  in.C_ref_to_cmd = dcm_from_euler321(0.0, 0.3 + d, 0.0);
   AutopilotOutput out = ap.demand(in);
   CHECK((out.attitude_error_body_rad - Eigen::Vector3d(0.0, d, 0.0)).norm() < kTol);
   CHECK(std::abs(out.moment_demand_body_N_m.y() - 1000.0 * d) < kTol * 1000.0);
   CHECK(out.moment_demand_body_N_m.y() > 0.0);
   // Right wing down by 0.1 rad more than sensed.
-  in.C_body_from_ref = dcm_from_euler321(0.2, 0.0, 0.0);
-  in.C_cmd_from_ref = dcm_from_euler321(0.2 + d, 0.0, 0.0);
+  in.C_ref_to_body = dcm_from_euler321(0.2, 0.0, 0.0);
+  in.C_ref_to_cmd = dcm_from_euler321(0.2 + d, 0.0, 0.0);
   out = ap.demand(in);
   CHECK((out.attitude_error_body_rad - Eigen::Vector3d(d, 0.0, 0.0)).norm() < kTol);
   CHECK(std::abs(out.moment_demand_body_N_m.x() - 100.0 * d) < kTol * 100.0);
   // Nose 0.1 rad further right.
-  in.C_body_from_ref = dcm_from_euler321(0.0, 0.0, 1.0);
-  in.C_cmd_from_ref = dcm_from_euler321(0.0, 0.0, 1.0 + d);
+  in.C_ref_to_body = dcm_from_euler321(0.0, 0.0, 1.0);
+  in.C_ref_to_cmd = dcm_from_euler321(0.0, 0.0, 1.0 + d);
   out = ap.demand(in);
   CHECK((out.attitude_error_body_rad - Eigen::Vector3d(0.0, 0.0, d)).norm() < kTol);
   CHECK(std::abs(out.moment_demand_body_N_m.z() - 2000.0 * d) < kTol * 2000.0);
@@ -83,19 +83,19 @@ TEST_CASE("a positive pitch, roll or yaw error gives a positive demand on that a
 TEST_CASE("a large attitude error is the rotation vector of the error rotation") {
   const Eigen::Vector3d a = Eigen::Vector3d(1.0, -2.0, 2.0) / 3.0;  // unit axis
   const double theta = 2.0;                                         // rad, ~115 deg
-  const Eigen::Matrix3d C_cmd_from_body = std::cos(theta) * Eigen::Matrix3d::Identity() +
+  const Eigen::Matrix3d C_body_to_cmd = std::cos(theta) * Eigen::Matrix3d::Identity() +
                                           (1.0 - std::cos(theta)) * a * a.transpose() - std::sin(theta) * skew(a);
-  const Eigen::Matrix3d C_body_from_ref = dcm_from_euler321(0.3, -0.2, 2.5);
-  const Eigen::Vector3d e = Autopilot::attitude_error(C_cmd_from_body * C_body_from_ref, C_body_from_ref);
+  const Eigen::Matrix3d C_ref_to_body = dcm_from_euler321(0.3, -0.2, 2.5);
+  const Eigen::Vector3d e = Autopilot::attitude_error(C_body_to_cmd * C_ref_to_body, C_ref_to_body);
   CHECK((e - theta * a).norm() < 1e-12);
 }
 
 TEST_CASE("the attitude error does not depend on the common reference frame") {
   const Eigen::Matrix3d C_cmd = dcm_from_euler321(0.05, 0.5, 1.0);
   const Eigen::Matrix3d C_body = dcm_from_euler321(-0.02, 0.45, 1.1);
-  const Eigen::Matrix3d C_ref_from_other = dcm_from_euler321(1.0, -0.7, 2.0);
+  const Eigen::Matrix3d C_other_to_ref = dcm_from_euler321(1.0, -0.7, 2.0);
   const Eigen::Vector3d e1 = Autopilot::attitude_error(C_cmd, C_body);
-  const Eigen::Vector3d e2 = Autopilot::attitude_error(C_cmd * C_ref_from_other, C_body * C_ref_from_other);
+  const Eigen::Vector3d e2 = Autopilot::attitude_error(C_cmd * C_other_to_ref, C_body * C_other_to_ref);
   CHECK((e1 - e2).norm() < kTol);
 }
 

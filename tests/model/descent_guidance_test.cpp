@@ -212,7 +212,7 @@ TEST_CASE("the commanded attitude has the commanded alpha, zero sideslip and the
   // Heading east, descending 10 deg.
   const double gamma = -10.0 * kDeg;
   const Eigen::Vector3d v_ned = 1500.0 * Eigen::Vector3d(0.0, std::cos(gamma), -std::sin(gamma));
-  const Eigen::Matrix3d C = DescentGuidance::C_body_from_ned(alpha, bank, v_ned);
+  const Eigen::Matrix3d C = DescentGuidance::C_ned_to_body(alpha, bank, v_ned);
   const AirData d = air_data_from_body_velocity(C * v_ned, 0.01, 300.0);
   CHECK(std::abs(d.alpha_rad - alpha) < kTol);
   CHECK(std::abs(d.beta_rad) < kTol);
@@ -220,7 +220,7 @@ TEST_CASE("the commanded attitude has the commanded alpha, zero sideslip and the
   const Eigen::Vector3d y_body_ned = C.transpose() * Eigen::Vector3d::UnitY();
   CHECK(std::abs(y_body_ned.z() - std::sin(bank) * std::cos(gamma)) < kTol);
   // Level northbound flight with no bank: body x = (cos alpha, 0, -sin alpha).
-  const Eigen::Matrix3d C0 = DescentGuidance::C_body_from_ned(alpha, 0.0, Eigen::Vector3d(100.0, 0.0, 0.0));
+  const Eigen::Matrix3d C0 = DescentGuidance::C_ned_to_body(alpha, 0.0, Eigen::Vector3d(100.0, 0.0, 0.0));
   CHECK((C0.transpose() * Eigen::Vector3d::UnitX() - Eigen::Vector3d(std::cos(alpha), 0.0, -std::sin(alpha))).norm() < kTol);
 }
 

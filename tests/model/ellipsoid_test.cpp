@@ -337,11 +337,11 @@ TEST_CASE("invalid Earth constants are rejected at construction") {
 }
 
 TEST_CASE("the NED frame points north, east and down at latitude 0, longitude 0") {
-  const Eigen::Matrix3d C_ned_from_ecef = Ellipsoid::C_ned_from_ecef(0.0, 0.0);
+  const Eigen::Matrix3d C_ecef_to_ned = Ellipsoid::C_ecef_to_ned(0.0, 0.0);
   // north = +Z_ecef, east = +Y_ecef, down = -X_ecef (definition of NED).
-  const Eigen::Vector3d north_ned = C_ned_from_ecef * Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d east_ned = C_ned_from_ecef * Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d down_ned = C_ned_from_ecef * -Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d north_ned = C_ecef_to_ned * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d east_ned = C_ecef_to_ned * Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d down_ned = C_ecef_to_ned * -Eigen::Vector3d::UnitX();
   CHECK((north_ned - Eigen::Vector3d::UnitX()).norm() < kMatrixTolerance);
   CHECK((east_ned - Eigen::Vector3d::UnitY()).norm() < kMatrixTolerance);
   CHECK((down_ned - Eigen::Vector3d::UnitZ()).norm() < kMatrixTolerance);
@@ -364,10 +364,10 @@ TEST_CASE(
       CAPTURE(lon_deg);
       const double lat = lat_deg * kDeg;
       const double lon = lon_deg * kDeg;
-      const Eigen::Matrix3d C_ned_from_ecef = Ellipsoid::C_ned_from_ecef(lat, lon);
-      CHECK((C_ned_from_ecef * C_ned_from_ecef.transpose() - Eigen::Matrix3d::Identity()).norm() <
+      const Eigen::Matrix3d C_ecef_to_ned = Ellipsoid::C_ecef_to_ned(lat, lon);
+      CHECK((C_ecef_to_ned * C_ecef_to_ned.transpose() - Eigen::Matrix3d::Identity()).norm() <
             kMatrixTolerance);
-      CHECK(C_ned_from_ecef.determinant() == doctest::Approx(1.0).epsilon(kMatrixTolerance));
+      CHECK(C_ecef_to_ned.determinant() == doctest::Approx(1.0).epsilon(kMatrixTolerance));
 
       // Down is minus the gradient of x^2/a^2 + y^2/a^2 + z^2/b^2 at the surface point.
       const Eigen::Vector3d r_ecef = ellipsoid.ecef_from_geodetic({lat, lon, 0.0});
@@ -375,29 +375,29 @@ TEST_CASE(
           Eigen::Vector3d(r_ecef.x() / (a_m * a_m), r_ecef.y() / (a_m * a_m),
                           r_ecef.z() / (b_m * b_m))
               .normalized();
-      const Eigen::Vector3d down_ecef = C_ned_from_ecef.row(2).transpose();
+      const Eigen::Vector3d down_ecef = C_ecef_to_ned.row(2).transpose();
       CHECK((down_ecef + outward_normal_ecef).norm() < kDirectionTolerance);
 
       const Eigen::Vector3d d_lat_ecef = ellipsoid.ecef_from_geodetic({lat + kStep_rad, lon, 0.0}) -
                                          ellipsoid.ecef_from_geodetic({lat - kStep_rad, lon, 0.0});
       const Eigen::Vector3d d_lon_ecef = ellipsoid.ecef_from_geodetic({lat, lon + kStep_rad, 0.0}) -
                                          ellipsoid.ecef_from_geodetic({lat, lon - kStep_rad, 0.0});
-      CHECK((C_ned_from_ecef.row(0).transpose() - d_lat_ecef.normalized()).norm() <
+      CHECK((C_ecef_to_ned.row(0).transpose() - d_lat_ecef.normalized()).norm() <
             kDirectionTolerance);
-      CHECK((C_ned_from_ecef.row(1).transpose() - d_lon_ecef.normalized()).norm() <
+      CHECK((C_ecef_to_ned.row(1).transpose() - d_lon_ecef.normalized()).norm() <
             kDirectionTolerance);
     }
   }
 }
 
 TEST_CASE("after a quarter turn of the Earth the ECI X axis lies along -Y of ECEF") {
-  const Eigen::Matrix3d C_ecef_from_eci = Ellipsoid::C_ecef_from_eci(kPi / 2);
-  CHECK((C_ecef_from_eci * Eigen::Vector3d::UnitX() + Eigen::Vector3d::UnitY()).norm() <
+  const Eigen::Matrix3d C_eci_to_ecef = Ellipsoid::C_eci_to_ecef(kPi / 2);
+  CHECK((C_eci_to_ecef * Eigen::Vector3d::UnitX() + Eigen::Vector3d::UnitY()).norm() <
         kMatrixTolerance);
-  CHECK((C_ecef_from_eci * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ()).norm() <
+  CHECK((C_eci_to_ecef * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ()).norm() <
         kMatrixTolerance);
-  CHECK((Ellipsoid::C_ecef_from_eci(0.0) - Eigen::Matrix3d::Identity()).norm() == 0.0);
-  CHECK((C_ecef_from_eci * C_ecef_from_eci.transpose() - Eigen::Matrix3d::Identity()).norm() <
+  CHECK((Ellipsoid::C_eci_to_ecef(0.0) - Eigen::Matrix3d::Identity()).norm() == 0.0);
+  CHECK((C_eci_to_ecef * C_eci_to_ecef.transpose() - Eigen::Matrix3d::Identity()).norm() <
         kMatrixTolerance);
 }
 
@@ -409,7 +409,7 @@ TEST_CASE("the Earth-fixed longitude is the inertial longitude minus Omega_E t (
   const double inertial_longitude_rad = 30.0 * kDeg;
   const Eigen::Vector3d r_eci(7.0e6 * std::cos(inertial_longitude_rad),
                               7.0e6 * std::sin(inertial_longitude_rad), 1.0e6);
-  const Eigen::Vector3d r_ecef = Ellipsoid::C_ecef_from_eci(theta_rad) * r_eci;
+  const Eigen::Vector3d r_ecef = Ellipsoid::C_eci_to_ecef(theta_rad) * r_eci;
   const Ellipsoid::Geodetic g = ellipsoid.geodetic_from_ecef(r_ecef);
   CHECK(std::abs(wrapped_difference(g.longitude_rad, inertial_longitude_rad - theta_rad)) <
         kAngleTolerance_rad);

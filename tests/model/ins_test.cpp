@@ -298,12 +298,12 @@ TEST_CASE("the sensed Euler angles are the 3-2-1 angles of the navigation attitu
   const Ins ins(p, layout);
   const double roll = 0.4, pitch = -0.3, yaw = 2.0;  // [rad]
   // An NED frame at latitude 0.5 rad, longitude 1.2 rad of an Earth rotated by
-  // 0.7 rad: C_ned_from_eci = R2(-lat - pi/2) R3(lon + 0.7) (model/rotation.h frame rotations).
-  const Eigen::Matrix3d C_ned_from_eci = frame_rotation(2, -0.5 - std::numbers::pi / 2) * frame_rotation(3, 1.2 + 0.7);
-  const Eigen::Matrix3d C_body_from_eci = dcm_from_euler321(roll, pitch, yaw) * C_ned_from_eci;
+  // 0.7 rad: C_eci_to_ned = R2(-lat - pi/2) R3(lon + 0.7) (model/rotation.h frame rotations).
+  const Eigen::Matrix3d C_eci_to_ned = frame_rotation(2, -0.5 - std::numbers::pi / 2) * frame_rotation(3, 1.2 + 0.7);
+  const Eigen::Matrix3d C_eci_to_body = dcm_from_euler321(roll, pitch, yaw) * C_eci_to_ned;
   std::vector<double> y(layout.size(), 0.0);
-  ins.nav_quaternion_block().vec<4>(std::span<double>(y)) = 1.01 * quaternion_from_dcm(C_body_from_eci);  // |q| != 1
-  const InsOutput s = ins.sensed(0.0, y, Eigen::Vector3d::Zero(), C_ned_from_eci);
+  ins.nav_quaternion_block().vec<4>(std::span<double>(y)) = 1.01 * quaternion_from_dcm(C_eci_to_body);  // |q| != 1
+  const InsOutput s = ins.sensed(0.0, y, Eigen::Vector3d::Zero(), C_eci_to_ned);
   const double kAngles = 1e-12;  // [rad] round-off through DCM, quaternion and back
   CHECK(std::abs(s.euler_ned[0] - roll) < kAngles);
   CHECK(std::abs(s.euler_ned[1] - pitch) < kAngles);
@@ -373,13 +373,13 @@ TEST_CASE("the sensed DCM is that of the sensed quaternion, and skipping the Eul
   const std::span<double> ys(y);
   ins.gyro_rate_block().vec<3>(ys) = Eigen::Vector3d(0.01, -0.02, 0.03);
   ins.nav_quaternion_block().vec<4>(ys) = 1.01 * quaternion_from_dcm(dcm_from_euler321(0.4, -0.3, 2.0));  // |q| != 1
-  const Eigen::Matrix3d C_ned_from_eci = frame_rotation(2, -0.5 - std::numbers::pi / 2) * frame_rotation(3, 1.9);
-  const InsOutput full = ins.sensed(0.0, y, Eigen::Vector3d::Zero(), C_ned_from_eci);
-  const InsOutput skipped = ins.sensed(0.0, y, Eigen::Vector3d::Zero(), C_ned_from_eci, EulerAngles::kSkip);
-  CHECK(full.C_body_from_eci == dcm_b_from_a(full.q_eci_to_body));
-  CHECK(full.euler_ned == euler321_from_dcm(full.C_body_from_eci * C_ned_from_eci.transpose()));
+  const Eigen::Matrix3d C_eci_to_ned = frame_rotation(2, -0.5 - std::numbers::pi / 2) * frame_rotation(3, 1.9);
+  const InsOutput full = ins.sensed(0.0, y, Eigen::Vector3d::Zero(), C_eci_to_ned);
+  const InsOutput skipped = ins.sensed(0.0, y, Eigen::Vector3d::Zero(), C_eci_to_ned, EulerAngles::kSkip);
+  CHECK(full.C_eci_to_body == dcm_a_to_b(full.q_eci_to_body));
+  CHECK(full.euler_ned == euler321_from_dcm(full.C_eci_to_body * C_eci_to_ned.transpose()));
   CHECK(skipped.euler_ned == Eigen::Vector3d::Zero());
-  CHECK(skipped.C_body_from_eci == full.C_body_from_eci);
+  CHECK(skipped.C_eci_to_body == full.C_eci_to_body);
   CHECK(skipped.q_eci_to_body == full.q_eci_to_body);
   CHECK(skipped.omega_body == full.omega_body);
   CHECK(skipped.specific_force_body == full.specific_force_body);

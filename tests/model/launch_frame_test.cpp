@@ -16,7 +16,7 @@ using namespace rlvsim;
 
 TEST_CASE("at the equator and Greenwich, due east, LPI axes are up, south, east") {
   const LaunchFrame f(Eigen::Vector3d(6378137.0, 0, 0), 0.0, 0.0, std::numbers::pi / 2);
-  const Eigen::Matrix3d& C = f.C_lpi_from_eci();
+  const Eigen::Matrix3d& C = f.C_eci_to_lpi();
   CHECK((C.row(0) - Eigen::RowVector3d(1, 0, 0)).norm() < 1e-12);
   CHECK((C.row(1) - Eigen::RowVector3d(0, 0, -1)).norm() < 1e-12);
   CHECK((C.row(2) - Eigen::RowVector3d(0, 1, 0)).norm() < 1e-12);
@@ -29,7 +29,7 @@ TEST_CASE("the launch frame at Sriharikota is orthonormal, right-handed, with X 
   const double lat = 13.72 * std::numbers::pi / 180, lon = 80.23 * std::numbers::pi / 180;
   const Eigen::Vector3d r0 = ellipsoid.ecef_from_geodetic({lat, lon, 0.0});
   const LaunchFrame f(r0, lat, lon, 100.0 * std::numbers::pi / 180);
-  const Eigen::Matrix3d& C = f.C_lpi_from_eci();
+  const Eigen::Matrix3d& C = f.C_eci_to_lpi();
   CHECK((C * C.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-12);
   CHECK(std::abs(C.determinant() - 1.0) < 1e-12);
   const Eigen::Vector3d r_up = ellipsoid.ecef_from_geodetic({lat, lon, 1000.0});

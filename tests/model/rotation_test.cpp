@@ -30,7 +30,7 @@ TEST_CASE("a frame rotated +90 deg about z sees the old x axis along its -y axis
 
 TEST_CASE("the quaternion of a +90 deg rotation about z gives the same DCM as the frame rotation") {
   const Quaternion q(std::cos(kPi / 4), 0, 0, std::sin(kPi / 4));
-  CHECK((dcm_b_from_a(q) - frame_rotation(3, kPi / 2)).norm() < kRoundOff);
+  CHECK((dcm_a_to_b(q) - frame_rotation(3, kPi / 2)).norm() < kRoundOff);
 }
 
 TEST_CASE("DCM, quaternion and 3-2-1 Euler angles round-trip") {
@@ -41,7 +41,7 @@ TEST_CASE("DCM, quaternion and 3-2-1 Euler angles round-trip") {
         CHECK((C * C.transpose() - Eigen::Matrix3d::Identity()).norm() < kRoundOff);
         const Quaternion q = quaternion_from_dcm(C);
         CHECK(std::abs(q.norm() - 1.0) < kRoundOff);
-        CHECK((dcm_b_from_a(q) - C).norm() < 1e-13);
+        CHECK((dcm_a_to_b(q) - C).norm() < 1e-13);
         const Eigen::Vector3d e = euler321_from_dcm(C);
         CHECK(std::abs(e[0] - roll) < 1e-12);
         CHECK(std::abs(e[1] - pitch) < 1e-12);
@@ -76,7 +76,7 @@ TEST_CASE("a constant body rate turns the attitude as the closed form says") {
   const Quaternion expected = quaternion_multiply(q0, Quaternion(std::cos(angle / 2), axis.x(), axis.y(), axis.z()));
   CHECK((q - expected).norm() < 1e-12);  // RK4 at h = 1e-3: error ~h^4 = 1e-12
   // And the body rate w is expressed in body axes: the body x axis seen in
-  // the reference frame turns about C_a_from_b w.
+  // the reference frame turns about C_b_to_a w.
 }
 
 TEST_CASE("angle differences wrap into (-pi, pi]") {

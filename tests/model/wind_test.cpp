@@ -39,10 +39,10 @@ TEST_CASE("air data follow the definitions of section 3.4") {
   CHECK(std::abs(d.beta_rad - beta) < 1e-12);
   CHECK(std::abs(d.mach - 1.0) < 1e-12);
   CHECK(std::abs(d.dynamic_pressure_Pa - 0.5 * 0.5 * V * V) < 1e-9);
-  const Eigen::Vector3d v_stab = C_stability_from_body(alpha) * v_air_body;
+  const Eigen::Vector3d v_stab = C_body_to_stability(alpha) * v_air_body;
   CHECK(std::abs(v_stab.z()) < 1e-12);
   CHECK(std::abs(v_stab.y() - v_air_body.y()) < 1e-12);
-  const Eigen::Vector3d v_wind = C_wind_from_body(alpha, beta) * v_air_body;
+  const Eigen::Vector3d v_wind = C_body_to_wind(alpha, beta) * v_air_body;
   CHECK((v_wind - Eigen::Vector3d(V, 0, 0)).norm() < 1e-10);
 }
 

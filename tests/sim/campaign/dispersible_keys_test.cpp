@@ -209,8 +209,8 @@ TEST_CASE("Pad attitude and rate offsets rotate the initial state by exactly the
   const StateBlock w = nominal.system->layout().block("omega_body");
   const Quaternion q0 = q.vec<4>(std::span<const double>(nominal.y0));
   const Quaternion q1 = q.vec<4>(std::span<const double>(offset.y0));
-  // C_offset_from_nominal = C1 C0^T must be a pure pitch rotation of 0.01 rad.
-  const Eigen::Matrix3d C = dcm_b_from_a(q1) * dcm_b_from_a(q0).transpose();
+  // C_nominal_to_offset = C1 C0^T must be a pure pitch rotation of 0.01 rad.
+  const Eigen::Matrix3d C = dcm_a_to_b(q1) * dcm_a_to_b(q0).transpose();
   const Eigen::Vector3d euler = euler321_from_dcm(C);
   constexpr double kRotationRoundoff = 1e-12;  // [rad] products of unit quaternions
   CHECK(std::abs(euler.x()) <= kRotationRoundoff);

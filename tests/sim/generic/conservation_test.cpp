@@ -153,7 +153,7 @@ TEST_CASE("a torque-free asymmetric rigid body keeps kinetic energy and angular 
   const auto kinetic = [&](std::size_t k) { const Eigen::Vector3d x = row3(w, k); return 0.5 * x.dot(I * x); };
   const auto H_eci = [&](std::size_t k) {
     const rlvsim::Quaternion qk(q[4 * k], q[4 * k + 1], q[4 * k + 2], q[4 * k + 3]);
-    return Eigen::Vector3d(rlvsim::dcm_b_from_a(qk).transpose() * (I * row3(w, k)));
+    return Eigen::Vector3d(rlvsim::dcm_a_to_b(qk).transpose() * (I * row3(w, k)));
   };
   const double T0 = kinetic(0);
   const Eigen::Vector3d H0 = H_eci(0);
