@@ -359,7 +359,10 @@ SimConfig parse_config(const nlohmann::json& j, const std::string& base_director
   if (const auto f = root.optional_child("fault")) {
     f->expect_only({"signal", "time_s"});
     FaultConfig fc;
-    fc.signal = f->one_of("signal", {"aero_force", "gravity", "atmosphere"});
+    const std::string signal = f->one_of("signal", {"aero_force", "gravity", "atmosphere"});
+    fc.signal = signal == "aero_force" ? FaultSignal::kAeroForce
+                : signal == "gravity"  ? FaultSignal::kGravity
+                                       : FaultSignal::kAtmosphere;
     fc.time_s = f->non_negative("time_s");
     c.fault = fc;
   }

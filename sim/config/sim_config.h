@@ -134,8 +134,11 @@ struct StopConfig {
   std::optional<double> ground_altitude_m;  ///< stop when the geodetic altitude falls through this
 };
 
+/// The signal a fault injection turns into NaN (config "fault/signal").
+enum class FaultSignal { kAeroForce, kGravity, kAtmosphere };
+
 struct FaultConfig {
-  std::string signal;   ///< "aero_force", "gravity" or "atmosphere": becomes NaN
+  FaultSignal signal = FaultSignal::kAeroForce;  ///< "aero_force", "gravity" or "atmosphere"
   double time_s = 0.0;  ///< [s] from this time on
 };
 

@@ -35,7 +35,7 @@ bool FlightEnvironment::evaluate(FlightSignals& s, EulerAngles angles) const {
   // Atmosphere and wind at the geodetic altitude.
   const bool fault_active = fault_ && t >= fault_->time_s;
   s.atmosphere = atmosphere_->at(s.geodetic.altitude_m);
-  if (fault_active && fault_->signal == "atmosphere") {
+  if (fault_active && fault_->signal == FaultSignal::kAtmosphere) {
     s.atmosphere.density_kg_m3 = std::numeric_limits<double>::quiet_NaN();
   }
   s.v_wind_ned = wind_.v_wind_ned(s.geodetic.altitude_m);
@@ -44,7 +44,7 @@ bool FlightEnvironment::evaluate(FlightSignals& s, EulerAngles angles) const {
 
   // Gravitation (eq. 15).
   s.a_grav_eci = gravity_.acceleration_eci(s.r_eci);
-  if (fault_active && fault_->signal == "gravity") {
+  if (fault_active && fault_->signal == FaultSignal::kGravity) {
     s.a_grav_eci.setConstant(std::numeric_limits<double>::quiet_NaN());
   }
   return true;

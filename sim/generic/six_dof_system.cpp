@@ -106,7 +106,7 @@ RhsStatus SixDofSystem::evaluate(double t, std::span<const double> y, FlightSign
     s.F_aero_body.setZero();
     s.M_aero_cm_body.setZero();
   }
-  if (fault_active && config_.fault->signal == "aero_force") {
+  if (fault_active && config_.fault->signal == FaultSignal::kAeroForce) {
     s.F_aero_body.setConstant(std::numeric_limits<double>::quiet_NaN());
   }
   s.F_total_body = s.F_aero_body + F_thrust_body;

@@ -237,7 +237,7 @@ RhsStatus MissionSystem::evaluate(double t, std::span<const double> y, MissionSi
     f.F_aero_body = winged_body_flight->loads.F_body_N;
     f.M_aero_cm_body = winged_body_flight->loads.M_cm_body_N_m;
   }
-  if (config_.fault && t >= config_.fault->time_s && config_.fault->signal == "aero_force") {
+  if (config_.fault && t >= config_.fault->time_s && config_.fault->signal == FaultSignal::kAeroForce) {
     f.F_aero_body.setConstant(std::numeric_limits<double>::quiet_NaN());
   }
   f.F_total_body = f.F_aero_body + s.motor.F_body_N;

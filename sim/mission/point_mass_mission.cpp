@@ -243,7 +243,7 @@ RhsStatus PointMassMissionSystem::evaluate(double t, std::span<const double> y, 
 
   // 4. Trimmed loads (the event functions need none of them: untrimmed).
   trim(t, s, trimmed);
-  if (config_.fault && t >= config_.fault->time_s && config_.fault->signal == "aero_force") {
+  if (config_.fault && t >= config_.fault->time_s && config_.fault->signal == FaultSignal::kAeroForce) {
     f.F_aero_body.setConstant(std::numeric_limits<double>::quiet_NaN());
     f.F_total_body = f.F_aero_body;
   }
