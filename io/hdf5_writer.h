@@ -82,16 +82,9 @@
 #include <vector>
 
 #include "io/hdf5_handles.h"
+#include "io/signal_spec.h"
 
 namespace rlvsim {
-
-/// One trajectory signal: a named block of columns of the output row.
-struct SignalSpec {
-  std::string name;         ///< dataset name under /trajectory, e.g. "position_eci"
-  std::string units;        ///< e.g. "m"; written as the "units" attribute ("" allowed)
-  std::size_t columns = 1;  ///< [-] number of columns (3 for a vector, 4 for a quaternion)
-  std::string description;  ///< optional; written as the "description" attribute
-};
 
 /// The one HDF5 writer of rlvsim: trajectory rows, events and run attributes.
 class TrajectoryWriter {

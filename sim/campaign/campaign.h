@@ -45,7 +45,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/hdf5_writer.h"
+#include "io/signal_spec.h"
 #include "sim/campaign/dispersion.h"
 
 namespace rlvsim {

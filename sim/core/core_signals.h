@@ -13,7 +13,7 @@
 #include <functional>
 #include <vector>
 
-#include "io/hdf5_writer.h"
+#include "io/signal_spec.h"
 #include "sim/core/flight_signals.h"
 
 namespace rlvsim {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "io/hdf5_writer.h"
+#include "io/signal_spec.h"
 #include "model/state_layout.h"
 #include "solvers/ode_system.h"
 

@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-#include "io/hdf5_writer.h"
+#include "io/signal_spec.h"
 #include "sim/core/recordable_system.h"
 
 namespace rlvsim {
