@@ -39,6 +39,9 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(doctest REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+# libxml2 (libxml2-dev) for the DAVE-ML (AIAA S-119) reader in io/: maintained,
+# namespace-aware, and it keeps each element's source line for error messages.
+find_package(LibXml2 REQUIRED)
 # NLopt's C++ build (libnlopt-cxx-dev): its config sits in cmake/nlopt_cxx,
 # beside the C-only cmake/nlopt, so the suffix picks it.
 find_package(NLopt 2.7 REQUIRED CONFIG PATH_SUFFIXES nlopt_cxx NO_DEFAULT_PATH
@@ -129,7 +132,7 @@ rlvsim_layer(rlvsim_solvers solvers
 set_source_files_properties(${CMAKE_SOURCE_DIR}/solvers/eigen_serial_vector_ops.cpp
   PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 rlvsim_layer(rlvsim_io io rlvsim_model rlvsim_generated ${HDF5_LIBRARIES}
-  nlohmann_json::nlohmann_json fmt::fmt)
+  nlohmann_json::nlohmann_json fmt::fmt LibXml2::LibXml2)
 target_include_directories(rlvsim_io PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(rlvsim_io PUBLIC ${HDF5_DEFINITIONS})
 

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 PACKAGES=(cmake make g++ git pkg-config
   libsundials-dev libeigen3-dev libhdf5-dev nlohmann-json3-dev doctest-dev
-  libcli11-dev libfmt-dev libnlopt-cxx-dev
+  libcli11-dev libfmt-dev libnlopt-cxx-dev libxml2-dev
   libopenmpi-dev openmpi-bin  # rlvsim montecarlo under mpirun (app/campaign_mpi.h) and its test
   python3 python3-h5py python3-matplotlib python3-numpy
   clang libclang-rt-14-dev)  # the sanitizer and fuzzing builds of CI (scripts/run_sanitize.sh, run_fuzz.sh)
