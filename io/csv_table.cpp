@@ -66,8 +66,8 @@ void split_fields(std::string_view line, const std::string& source, std::size_t 
   const char* p = line.data();
   const char* const end = p + line.size();
   // Most lines hold no quote: one memchr finds that out and the fields are
-  // then cut at the commas memchr finds (a byte loop testing for both ','
-  // and '"' cost 12 instructions a byte, gcc 12 -O3).
+  // then cut at the commas memchr finds (cheaper than a byte loop testing
+  // for both ',' and '"').
   if (std::memchr(p, '"', line.size()) == nullptr) {
     for (;;) {
       const void* const comma = std::memchr(p, ',', static_cast<std::size_t>(end - p));
@@ -113,8 +113,8 @@ void split_fields(std::string_view line, const std::string& source, std::size_t 
 }
 
 /// Throws "<file>:<line>: column "<name>": <what>". Out of line and called
-/// only on an error: building that location for every number, as the parser
-/// did, cost 111 M of the 216 M instructions of the default mission's files.
+/// only on an error: building that location for every number would cost more
+/// than parsing the number.
 [[noreturn, gnu::cold, gnu::noinline]] void throw_at_column(const std::string& source,
                                                              std::size_t line_number,
                                                              const std::string& column,
@@ -158,7 +158,7 @@ double parse_number(std::string_view field, const std::string& column, const std
 /// The tables parsed so far, by file and columns, each with the bytes it was
 /// parsed from (io/verified_cache.h). A Monte Carlo campaign builds every
 /// run's models from the same data files: reading a file's bytes again is
-/// cheap, parsing them again was 8 % of a run (callgrind). A table is reused
+/// cheap, parsing them again is not. A table is reused
 /// only when the file's bytes are exactly the ones it was parsed from. At
 /// most 64 MB of file content are kept.
 using ParsedCache = VerifiedCache<std::string, CsvTable>;
@@ -168,7 +168,9 @@ ParsedCache& parsed_cache() {
   return cache;
 }
 
-CsvTable read(const std::string& path, const std::vector<std::string>* wanted) {
+/// The whole file, checked to be a readable regular file of at most 1 GiB
+/// (a device, pipe or socket could block or never end).
+std::string read_file_bytes(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
     throw std::runtime_error(path + ": cannot open CSV file: no such file");
@@ -176,7 +178,6 @@ CsvTable read(const std::string& path, const std::vector<std::string>* wanted) {
   if (std::filesystem::is_directory(path, ec)) {
     throw std::runtime_error(path + ": cannot open CSV file: it is a directory");
   }
-  // A device (/dev/zero), pipe or socket could block or never end.
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw std::runtime_error(path + ": cannot open CSV file: not a regular file (a device, pipe or socket)");
   }
@@ -188,7 +189,7 @@ CsvTable read(const std::string& path, const std::vector<std::string>* wanted) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw std::runtime_error(path + ": cannot open CSV file for reading");
   // One block read of the size the file system gives (a character-by-character
-  // istreambuf_iterator copy cost more than parsing a cached table, callgrind);
+  // istreambuf_iterator copy costs more than parsing a cached table);
   // a file that grew meanwhile is read to its end all the same.
   std::string bytes(ec ? 0 : static_cast<std::size_t>(size), '\0');
   file.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
@@ -199,6 +200,62 @@ CsvTable read(const std::string& path, const std::vector<std::string>* wanted) {
     bytes += rest;
   }
   if (file.bad()) throw std::runtime_error(path + ": error while reading the file");
+  return bytes;
+}
+
+/// Takes the header line's fields: every name non-empty and unique, every
+/// wanted column present. Sets the table's columns and header line and
+/// returns, for each stored column, its field index in the header.
+std::vector<std::size_t> take_header(const std::vector<std::string>& header, const std::string& path,
+                                     std::size_t line_number, const std::vector<std::string>* wanted,
+                                     CsvTable& table) {
+  table.header_line = line_number;
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (header[i].empty()) {
+      throw std::runtime_error(at_line(path, line_number) + "field " + std::to_string(i + 1) +
+                               " of the header is empty (every column needs a name)");
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (header[j] == header[i]) {
+        throw std::runtime_error(at_line(path, line_number) + "column name \"" + header[i] +
+                                 "\" appears twice (fields " + std::to_string(j + 1) +
+                                 " and " + std::to_string(i + 1) + ")");
+      }
+    }
+  }
+  std::vector<std::size_t> field_of_column;
+  const std::vector<std::string>& names = wanted != nullptr ? *wanted : header;
+  for (const std::string& name : names) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) {
+      throw std::runtime_error(at_line(path, line_number) + "no column \"" + name +
+                               "\" in the header (columns: " + join(header) + ")");
+    }
+    field_of_column.push_back(static_cast<std::size_t>(it - header.begin()));
+  }
+  table.columns = names;
+  table.data.resize(names.size());
+  return field_of_column;
+}
+
+/// A data line must have exactly as many fields as the header.
+void check_row_width(std::size_t fields, const std::vector<std::string>& header, const std::string& path,
+                     std::size_t line_number, std::size_t header_line) {
+  if (fields < header.size()) {
+    const std::vector<std::string> missing(header.begin() + static_cast<long>(fields), header.end());
+    throw std::runtime_error(at_line(path, line_number) + std::to_string(fields) +
+                             " fields, but the header (line " + std::to_string(header_line) + ") has " +
+                             std::to_string(header.size()) + ": missing column(s) " + join(missing));
+  }
+  if (fields > header.size()) {
+    throw std::runtime_error(at_line(path, line_number) + std::to_string(fields) +
+                             " fields, but the header (line " + std::to_string(header_line) + ") has " +
+                             std::to_string(header.size()));
+  }
+}
+
+CsvTable read(const std::string& path, const std::vector<std::string>* wanted) {
+  std::string bytes = read_file_bytes(path);
   const std::string key = path + '\n' + (wanted != nullptr ? join(*wanted) : std::string("*"));
   if (std::optional<CsvTable> cached = parsed_cache().find(key, [&](const std::string& b) { return b == bytes; })) {
     return std::move(*cached);
@@ -212,9 +269,7 @@ CsvTable read(const std::string& path, const std::vector<std::string>* wanted) {
   std::size_t line_number = 0;
   // One pass over the bytes: lines are views between '\n's (as std::getline
   // cut them: no empty line after a final '\n'), fields are views into the
-  // lines, numbers are read from the views. The default mission's 21 files
-  // (818 KB) cost 216 M instructions with a string per line and per field,
-  // 46 M so (callgrind, gcc 12 -O3), of which from_chars is 22 M.
+  // lines, numbers are read from the views, with no string per line or field.
   const char* next = bytes.data();
   const char* const bytes_end = bytes.data() + bytes.size();
   while (next != bytes_end) {
@@ -227,55 +282,14 @@ CsvTable read(const std::string& path, const std::vector<std::string>* wanted) {
     if (line_number == 1 && line.starts_with("\xEF\xBB\xBF")) line.remove_prefix(3);  // BOM
     if (is_blank_or_comment(line)) continue;
     split_fields(line, path, line_number, fields, unquoted);
-
     if (header.empty()) {
       header.assign(fields.begin(), fields.end());
-      table.header_line = line_number;
-      for (std::size_t i = 0; i < header.size(); ++i) {
-        if (header[i].empty()) {
-          throw std::runtime_error(at_line(path, line_number) + "field " + std::to_string(i + 1) +
-                                   " of the header is empty (every column needs a name)");
-        }
-        for (std::size_t j = 0; j < i; ++j) {
-          if (header[j] == header[i]) {
-            throw std::runtime_error(at_line(path, line_number) + "column name \"" + header[i] +
-                                     "\" appears twice (fields " + std::to_string(j + 1) +
-                                     " and " + std::to_string(i + 1) + ")");
-          }
-        }
-      }
-      const std::vector<std::string>& names = wanted != nullptr ? *wanted : header;
-      for (const std::string& name : names) {
-        const auto it = std::find(header.begin(), header.end(), name);
-        if (it == header.end()) {
-          throw std::runtime_error(at_line(path, line_number) + "no column \"" + name +
-                                   "\" in the header (columns: " + join(header) + ")");
-        }
-        field_of_column.push_back(static_cast<std::size_t>(it - header.begin()));
-      }
-      table.columns = names;
-      table.data.resize(names.size());
+      field_of_column = take_header(header, path, line_number, wanted, table);
       continue;
     }
-
-    if (fields.size() < header.size()) {
-      const std::vector<std::string> missing(header.begin() + static_cast<long>(fields.size()),
-                                             header.end());
-      throw std::runtime_error(at_line(path, line_number) + std::to_string(fields.size()) +
-                               " fields, but the header (line " +
-                               std::to_string(table.header_line) + ") has " +
-                               std::to_string(header.size()) + ": missing column(s) " +
-                               join(missing));
-    }
-    if (fields.size() > header.size()) {
-      throw std::runtime_error(at_line(path, line_number) + std::to_string(fields.size()) +
-                               " fields, but the header (line " +
-                               std::to_string(table.header_line) + ") has " +
-                               std::to_string(header.size()));
-    }
+    check_row_width(fields.size(), header, path, line_number, table.header_line);
     for (std::size_t c = 0; c < field_of_column.size(); ++c) {
-      table.data[c].push_back(
-          parse_number(fields[field_of_column[c]], table.columns[c], path, line_number));
+      table.data[c].push_back(parse_number(fields[field_of_column[c]], table.columns[c], path, line_number));
     }
     table.line_numbers.push_back(line_number);
   }
@@ -285,8 +299,7 @@ CsvTable read(const std::string& path, const std::vector<std::string>* wanted) {
                              "blank lines)");
   }
   if (table.rows() == 0) {
-    throw std::runtime_error(at_line(path, table.header_line) +
-                             "header but no data rows in the file");
+    throw std::runtime_error(at_line(path, table.header_line) + "header but no data rows in the file");
   }
   const std::size_t held = bytes.size();
   parsed_cache().store(key, std::move(bytes), held, table);

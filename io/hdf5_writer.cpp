@@ -34,16 +34,14 @@ DatasetHandle create_extendible_dataset(hid_t parent, const std::string& name, h
   PropertyListHandle dcpl(H5Pcreate(H5P_DATASET_CREATE));
   if (!space.valid() || !dcpl.valid() || H5Pset_chunk(dcpl.get(), rank, chunk.data()) < 0) return DatasetHandle();
   // Numbers: no fill of new chunks (every row is written before the extent
-  // covers it; the fill was a memset of every chunk, 4 % of a 100 Hz job).
+  // covers it, so a fill would be a memset of every chunk for nothing).
   if (H5Tis_variable_str(type) <= 0 && H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_NEVER) < 0) return DatasetHandle();
   // A small chunk cache (TrajectoryWriter::kChunkCacheBytes): HDF5's
-  // default 1 MiB a dataset kept a zeroed copy of every written chunk, about
-  // 100 MB of fresh heap for the 123 datasets of a 100 Hz mission, a third of
-  // its wall time in the kernel (mprotect, page faults). 64 KiB is as fast as
-  // no cache (measured; 256 KiB is slower) and holds a partial chunk between
-  // flushes. Crash robustness does not depend on it: a SIGKILL left an
-  // unreadable file in 2 of 150 kills with the default cache and 1 of 150
-  // with this one (session 9; io/hdf5_writer.h, Crash robustness).
+  // default 1 MiB a dataset keeps a zeroed copy of every written chunk, about
+  // 100 MB of fresh heap for the 123 datasets of a 100 Hz mission, paid in
+  // the kernel (mprotect, page faults). 64 KiB still holds a partial chunk
+  // between flushes. Crash robustness does not depend on the cache size
+  // (io/hdf5_writer.h, Crash robustness; docs/performance.md has the figures).
   PropertyListHandle dapl(H5Pcreate(H5P_DATASET_ACCESS));
   if (!dapl.valid() || H5Pset_chunk_cache(dapl.get(), TrajectoryWriter::kChunkCacheSlots,
                                           TrajectoryWriter::kChunkCacheBytes, 1.0) < 0) {
@@ -75,8 +73,8 @@ bool extend_and_write(hid_t dataset, hid_t mem_type, std::size_t first_row, std:
   }
   // The memory space has the shape of the file selection (rows, columns), so
   // that HDF5 copies the block as one contiguous piece instead of iterating
-  // over its elements (a 1-D memory space against a 2-D selection cost ~300
-  // instructions per value, callgrind).
+  // over its elements (which it does for a 1-D memory space against a 2-D
+  // selection).
   DataspaceHandle mem_space(H5Screate_simple(rank, count.data(), nullptr));
   if (!mem_space.valid()) return false;
   return H5Dwrite(dataset, mem_type, mem_space.get(), file_space.get(), transfer, data) >= 0;
@@ -115,6 +113,29 @@ void check_parent_folder(const std::string& path) {
   }
 }
 
+/// The file access properties of a new run file. Earliest format bounds on
+/// purpose (crash robustness) and HDF5's default file locking (see the
+/// header). Metadata cache evictions off: metadata reaches the disk only at a
+/// flush, so a killed process leaves the file as of its last flush (with
+/// evictions on, HDF5 may write a dataset's new extent before its rows, and a
+/// file killed mid-block then reads zeros).
+PropertyListHandle file_access_properties(const std::string& path) {
+  PropertyListHandle fapl(H5Pcreate(H5P_FILE_ACCESS));
+  H5AC_cache_config_t cache{};
+  cache.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+  if (!fapl.valid() || H5Pget_mdc_config(fapl.get(), &cache) < 0) {
+    throw std::runtime_error("cannot create HDF5 file '" + path + "': file access properties: " + hdf5_error_reason());
+  }
+  cache.evictions_enabled = false;
+  cache.incr_mode = H5C_incr__off;
+  cache.flash_incr_mode = H5C_flash_incr__off;
+  cache.decr_mode = H5C_decr__off;
+  if (H5Pset_mdc_config(fapl.get(), &cache) < 0) {
+    throw std::runtime_error("cannot create HDF5 file '" + path + "': metadata cache settings: " + hdf5_error_reason());
+  }
+  return fapl;
+}
+
 }  // namespace
 
 TrajectoryWriter::TrajectoryWriter(const std::string& path, std::vector<SignalSpec> signals, std::size_t block_rows)
@@ -133,30 +154,13 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, std::vector<SignalSp
       value_row_stride_.push_back(signals_[s].columns);
     }
   }
-  // Not zeroed: only rows appended are ever read, and a zeroed 8 MB block was
-  // a memset and 2,000 page faults at start-up, 3 % of a short job (perf).
+  // Not zeroed: only rows appended are ever read, and zeroing an 8 MB block
+  // touches every page of it at start-up for nothing.
   buffer_.reset(new double[block_rows_ * row_width_]);
   silence_hdf5_error_printing();
   check_parent_folder(path_);
 
-  // Earliest format bounds on purpose (crash robustness) and HDF5's default
-  // file locking (see the header). Metadata cache evictions off: metadata
-  // reaches the disk only at a flush, so a killed process leaves the file as
-  // of its last flush (with evictions on, HDF5 may write a dataset's new
-  // extent before its rows, and a file killed mid-block then reads zeros).
-  PropertyListHandle fapl(H5Pcreate(H5P_FILE_ACCESS));
-  H5AC_cache_config_t cache{};
-  cache.version = H5AC__CURR_CACHE_CONFIG_VERSION;
-  if (!fapl.valid() || H5Pget_mdc_config(fapl.get(), &cache) < 0) {
-    throw std::runtime_error("cannot create HDF5 file '" + path_ + "': file access properties: " + hdf5_error_reason());
-  }
-  cache.evictions_enabled = false;
-  cache.incr_mode = H5C_incr__off;
-  cache.flash_incr_mode = H5C_flash_incr__off;
-  cache.decr_mode = H5C_decr__off;
-  if (H5Pset_mdc_config(fapl.get(), &cache) < 0) {
-    throw std::runtime_error("cannot create HDF5 file '" + path_ + "': metadata cache settings: " + hdf5_error_reason());
-  }
+  PropertyListHandle fapl = file_access_properties(path_);
   file_ = FileHandle(H5Fcreate(path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()));
   if (!file_.valid()) {
     const std::string reason = hdf5_error_reason();
@@ -224,7 +228,7 @@ void TrajectoryWriter::append_row(std::span<const double> row) {
   // dataset stores them), through a flat map from row position to block
   // place: write_block hands the blocks to HDF5 as they are. A row-major
   // buffer transposed per signal at write time, or a loop over signals here,
-  // cost about 2,400 instructions a row (callgrind, 100 Hz kinematic rows).
+  // would touch every value twice.
   double* const buffer = buffer_.get();
   for (std::size_t v = 0; v < row_width_; ++v) {
     buffer[value_block_start_[v] + buffered_rows_ * value_row_stride_[v]] = row[v];

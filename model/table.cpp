@@ -59,22 +59,15 @@ std::string to_string(TableInterpolation interpolation) {
   return "unknown";
 }
 
-Table::Table(std::string name, std::vector<TableAxis> axes, std::vector<double> values)
-    : name_(std::move(name)), axes_(std::move(axes)), values_(std::move(values)) {
-  const std::string prefix = table_prefix(name_);
-  for (const TableAxis& axis : axes_) {
-    // A cubic on fewer than three breakpoints is the linear blend (Bessel's slopes are the cell's).
-    if (axis.interpolation == TableInterpolation::kCubic && axis.breakpoints.size() >= 3) all_linear_ = false;
-  }
-  if (axes_.size() > kMaxDimensions) {
-    throw std::invalid_argument(prefix + "has " + std::to_string(axes_.size()) +
-                                " axes; at most " + std::to_string(kMaxDimensions) +
-                                " are supported");
-  }
-  for (std::size_t d = 0; d < axes_.size(); ++d) {
-    const TableAxis& axis = axes_[d];
+namespace {
+
+/// Every axis has finite, strictly increasing breakpoints; a single
+/// breakpoint only with the clamp policy.
+void check_axes(const std::string& prefix, const std::vector<TableAxis>& axes) {
+  for (std::size_t d = 0; d < axes.size(); ++d) {
+    const TableAxis& axis = axes[d];
     const std::vector<double>& b = axis.breakpoints;
-    const std::string where = prefix + describe_axis(axes_, d);
+    const std::string where = prefix + describe_axis(axes, d);
     if (b.empty()) throw std::invalid_argument(where + " has no breakpoints");
     if (b.size() == 1 && axis.edge != EdgePolicy::kClamp) {
       throw std::invalid_argument(where +
@@ -93,7 +86,68 @@ Table::Table(std::string name, std::vector<TableAxis> axes, std::vector<double> 
       }
     }
   }
+}
 
+/// As many values as the grid has nodes (expected), every one finite.
+void check_values(const std::string& prefix, const std::vector<TableAxis>& axes,
+                  const std::vector<double>& values, std::size_t expected, std::span<const std::size_t> stride) {
+  if (values.size() != expected) {
+    std::ostringstream shape;
+    for (std::size_t d = 0; d < axes.size(); ++d) {
+      shape << (d > 0 ? " x " : "") << axes[d].name << " (" << axes[d].breakpoints.size() << ")";
+    }
+    if (axes.empty()) shape << "no axes";
+    throw std::invalid_argument(prefix + std::to_string(values.size()) + " values given, but " + shape.str() +
+                                " need " + std::to_string(expected));
+  }
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    if (std::isfinite(values[k])) continue;
+    std::ostringstream index;
+    for (std::size_t d = 0; d < axes.size(); ++d) {
+      const std::size_t i = (k / stride[d]) % axes[d].breakpoints.size();
+      index << (d > 0 ? ", " : "") << axes[d].name << " index " << i << " = "
+            << format_number(axes[d].breakpoints[i]);
+    }
+    throw std::invalid_argument(prefix + "value " + std::to_string(k) + " (" + index.str() + ") is " +
+                                format_number(values[k]) + " (must be finite)");
+  }
+}
+
+/// Bessel slope coefficients of every node of a cubic axis (file comment):
+/// m_k = c[0] f_first + c[1] f_first+1 + c[2] f_first+2, first = slope_stencil_first(k, n).
+std::vector<std::array<double, 3>> bessel_slope_coefficients(const std::vector<double>& b) {
+  const std::size_t n = b.size();
+  std::vector<std::array<double, 3>> c(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k == 0) {
+      const double h0 = b[1] - b[0], h1 = b[2] - b[1], H = h0 + h1;
+      c[k] = {-(2.0 * h0 + h1) / (h0 * H), (2.0 * h0 + h1) / (h0 * H) + h0 / (h1 * H), -h0 / (h1 * H)};
+    } else if (k == n - 1) {
+      const double a = b[n - 1] - b[n - 2], e = b[n - 2] - b[n - 3], H = a + e;
+      c[k] = {a / (e * H), -(2.0 * a + e) / (a * H) - a / (e * H), (2.0 * a + e) / (a * H)};
+    } else {
+      const double hm = b[k] - b[k - 1], hp = b[k + 1] - b[k], H = hm + hp;
+      c[k] = {-hp / (hm * H), hp / (hm * H) - hm / (hp * H), hm / (hp * H)};
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+Table::Table(std::string name, std::vector<TableAxis> axes, std::vector<double> values)
+    : name_(std::move(name)), axes_(std::move(axes)), values_(std::move(values)) {
+  const std::string prefix = table_prefix(name_);
+  for (const TableAxis& axis : axes_) {
+    // A cubic on fewer than three breakpoints is the linear blend (Bessel's slopes are the cell's).
+    if (axis.interpolation == TableInterpolation::kCubic && axis.breakpoints.size() >= 3) all_linear_ = false;
+  }
+  if (axes_.size() > kMaxDimensions) {
+    throw std::invalid_argument(prefix + "has " + std::to_string(axes_.size()) +
+                                " axes; at most " + std::to_string(kMaxDimensions) +
+                                " are supported");
+  }
+  check_axes(prefix, axes_);
   // Row-major strides, last axis fastest.
   std::size_t expected = 1;
   for (std::size_t d = axes_.size(); d-- > 0;) {
@@ -101,28 +155,7 @@ Table::Table(std::string name, std::vector<TableAxis> axes, std::vector<double> 
     corner_step_[d] = axes_[d].breakpoints.size() > 1 ? expected : 0;
     expected *= axes_[d].breakpoints.size();
   }
-  if (values_.size() != expected) {
-    std::ostringstream shape;
-    for (std::size_t d = 0; d < axes_.size(); ++d) {
-      shape << (d > 0 ? " x " : "") << axes_[d].name << " (" << axes_[d].breakpoints.size()
-            << ")";
-    }
-    if (axes_.empty()) shape << "no axes";
-    throw std::invalid_argument(prefix + std::to_string(values_.size()) +
-                                " values given, but " + shape.str() + " need " +
-                                std::to_string(expected));
-  }
-  for (std::size_t k = 0; k < values_.size(); ++k) {
-    if (std::isfinite(values_[k])) continue;
-    std::ostringstream index;
-    for (std::size_t d = 0; d < axes_.size(); ++d) {
-      const std::size_t i = (k / stride_[d]) % axes_[d].breakpoints.size();
-      index << (d > 0 ? ", " : "") << axes_[d].name << " index " << i << " = "
-            << format_number(axes_[d].breakpoints[i]);
-    }
-    throw std::invalid_argument(prefix + "value " + std::to_string(k) + " (" + index.str() +
-                                ") is " + format_number(values_[k]) + " (must be finite)");
-  }
+  check_values(prefix, axes_, values_, expected, stride_);
   // Layout key: 15 bits of breakpoint count per axis (0: no such axis; a
   // count is >= 1), all_linear_ in bit 60.
   layout_key_ = all_linear_ ? std::uint64_t{1} << 60 : 0;
@@ -134,26 +167,9 @@ Table::Table(std::string name, std::vector<TableAxis> axes, std::vector<double> 
     }
     layout_key_ |= static_cast<std::uint64_t>(n) << (15 * d);
   }
-  // Bessel slope coefficients of every node of every cubic axis (file comment):
-  // m_k = c[0] f_first + c[1] f_first+1 + c[2] f_first+2, first = slope_stencil_first(k, n).
   for (std::size_t d = 0; d < axes_.size(); ++d) {
-    const std::vector<double>& b = axes_[d].breakpoints;
-    const std::size_t n = b.size();
-    if (axes_[d].interpolation != TableInterpolation::kCubic || n < 3) continue;
-    std::vector<std::array<double, 3>>& c = slope_coefficients_[d];
-    c.resize(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      if (k == 0) {
-        const double h0 = b[1] - b[0], h1 = b[2] - b[1], H = h0 + h1;
-        c[k] = {-(2.0 * h0 + h1) / (h0 * H), (2.0 * h0 + h1) / (h0 * H) + h0 / (h1 * H), -h0 / (h1 * H)};
-      } else if (k == n - 1) {
-        const double a = b[n - 1] - b[n - 2], e = b[n - 2] - b[n - 3], H = a + e;
-        c[k] = {a / (e * H), -(2.0 * a + e) / (a * H) - a / (e * H), (2.0 * a + e) / (a * H)};
-      } else {
-        const double hm = b[k] - b[k - 1], hp = b[k + 1] - b[k], H = hm + hp;
-        c[k] = {-hp / (hm * H), hp / (hm * H) - hm / (hp * H), hm / (hp * H)};
-      }
-    }
+    if (axes_[d].interpolation != TableInterpolation::kCubic || axes_[d].breakpoints.size() < 3) continue;
+    slope_coefficients_[d] = bessel_slope_coefficients(axes_[d].breakpoints);
   }
 }
 

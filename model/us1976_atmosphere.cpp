@@ -297,14 +297,19 @@ US1976Atmosphere::US1976Atmosphere(US1976AtmosphereConfig config) : config_(conf
 const std::vector<US1976Atmosphere::UpperInterval>& US1976Atmosphere::upper_tables() const {
   // The tables above 86 km depend on the standard's constants alone (not on
   // the config), so they are built once per process, and only when an
-  // altitude above 86 km is first asked for: building them is 100 M
-  // instructions, 3 % of a whole WBRV mission run (callgrind), which never
-  // climbs above 70 km. Thread-safe static initialisation; from then on the
-  // tables never change, so every evaluation is a function of its arguments.
+  // altitude above 86 km is first asked for: building them is a noticeable
+  // part of a start-up (docs/performance.md, Start-up), and the WBRV mission
+  // never climbs above 70 km. Thread-safe static initialisation; from then on
+  // the tables never change, so every evaluation is a function of its
+  // arguments.
   static const std::vector<UpperInterval> tables = build_upper_tables();
   return tables;
 }
 
+// Long because its four stages (the upward integration, the hydrogen column,
+// the node values, the match at 86 km) share the integrals of one pass and
+// the 150 km blend constants; split, the same arrays would travel through
+// every signature. Each stage is marked by its comment.
 std::vector<US1976Atmosphere::UpperInterval> US1976Atmosphere::build_upper_tables() const {
   std::vector<UpperInterval> upper;
   double t11_K, unused;

@@ -1,10 +1,12 @@
 #include "sim/reference/ascent_optimizer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 #include <nlopt.hpp>
@@ -179,74 +181,100 @@ AscentPerformance AscentOptimizer::fly(const AscentGuidanceParameters& steering)
   return p;
 }
 
-AscentOptimizationResult AscentOptimizer::optimize(
-    const std::function<void(int, const AscentPerformance&)>& progress) const {
-  AscentOptimizationResult out;
-  const std::vector<double> x0 = initial_knots();
-  out.initial = fly(steering(x0));
-  const std::size_t n = x0.size();
-  const AscentOptimizationSettings& s = settings_;
+namespace {
 
-  // One flight per distinct x: the objective and the constraints read the same run.
-  struct Cache {
-    std::vector<double> x;
-    AscentPerformance p;
-  } cache;
-  int evaluations = 0;
-  // COBYLA's last point may violate a constraint by a little (it converges to
-  // feasibility, it does not stay feasible): the result is the best flight that
-  // met every constraint, if any did.
-  std::vector<double> best_feasible_x;
-  double best_feasible_mach = -1.0;
-  const auto meets_constraints = [&](const AscentPerformance& p) {
-    return p.success && p.max_dynamic_pressure_Pa <= s.max_dynamic_pressure_Pa &&
-           p.max_q_alpha_Pa_rad <= s.max_q_alpha_Pa_rad && p.apogee_m >= s.min_apogee_m &&
-           p.apogee_m <= s.max_apogee_m;
-  };
-  const auto performance = [&](const double* x) -> const AscentPerformance& {
-    if (cache.x.size() != n || !std::equal(cache.x.begin(), cache.x.end(), x)) {
-      cache.x.assign(x, x + n);
-      cache.p = fly(steering(cache.x));
-      ++evaluations;
-      if (meets_constraints(cache.p) && cache.p.burnout_mach > best_feasible_mach) {
-        best_feasible_mach = cache.p.burnout_mach;
-        best_feasible_x = cache.x;
+/// The optimisation problem as COBYLA sees it: one flight per distinct x (the
+/// objective and the four constraints read the same run), and the best flight
+/// that met every constraint, since COBYLA's last point may violate one by a
+/// little (it converges to feasibility, it does not stay feasible).
+class SteeringProblem {
+ public:
+  using Fly = std::function<AscentPerformance(const std::vector<double>&)>;
+  using Progress = std::function<void(int, const AscentPerformance&)>;
+
+  SteeringProblem(const AscentOptimizationSettings& s, std::size_t n, Fly fly, const Progress& progress)
+      : s_(s), n_(n), fly_(std::move(fly)), progress_(progress) {}
+
+  bool meets_constraints(const AscentPerformance& p) const {
+    return p.success && p.max_dynamic_pressure_Pa <= s_.max_dynamic_pressure_Pa &&
+           p.max_q_alpha_Pa_rad <= s_.max_q_alpha_Pa_rad && p.apogee_m >= s_.min_apogee_m &&
+           p.apogee_m <= s_.max_apogee_m;
+  }
+
+  const AscentPerformance& performance(const double* x) {
+    if (x_.size() != n_ || !std::equal(x_.begin(), x_.end(), x)) {
+      x_.assign(x, x + n_);
+      p_ = fly_(x_);
+      ++evaluations_;
+      if (meets_constraints(p_) && p_.burnout_mach > best_feasible_mach_) {
+        best_feasible_mach_ = p_.burnout_mach;
+        best_feasible_x_ = x_;
       }
-      if (progress) progress(evaluations, cache.p);
+      if (progress_) progress_(evaluations_, p_);
     }
-    return cache.p;
-  };
-  using Fn = std::function<double(const double*)>;
-  // COBYLA sees the limits tightened by the margin, so that its converged
-  // point, which may cross a constraint by a little, meets the true limits.
-  const double apogee_margin_m = s.constraint_margin * (s.max_apogee_m - s.min_apogee_m);
-  // A failed flight scores as infeasible and poor (COBYLA needs finite values).
-  std::vector<Fn> constraints = {
-      [&](const double* x) {
-        const auto& p = performance(x);
-        return p.success ? p.max_dynamic_pressure_Pa / (s.max_dynamic_pressure_Pa * (1 - s.constraint_margin)) - 1.0
-                         : 10.0;
-      },
-      [&](const double* x) {
-        const auto& p = performance(x);
-        return p.success ? p.max_q_alpha_Pa_rad / (s.max_q_alpha_Pa_rad * (1 - s.constraint_margin)) - 1.0 : 10.0;
-      },
-      [&](const double* x) {
-        const auto& p = performance(x);
-        return p.success ? (s.min_apogee_m + apogee_margin_m - p.apogee_m) / 1000.0 : 10.0;
-      },
-      [&](const double* x) {
-        const auto& p = performance(x);
-        return p.success ? (p.apogee_m - s.max_apogee_m + apogee_margin_m) / 1000.0 : 10.0;
-      },
-  };
-  Fn objective = [&](const double* x) {
+    return p_;
+  }
+
+  /// The four inequality constraints (<= 0 when met). COBYLA sees the limits
+  /// tightened by the margin, so that its converged point, which may cross a
+  /// constraint by a little, meets the true limits. A failed flight scores as
+  /// infeasible (COBYLA needs finite values).
+  std::vector<std::function<double(const double*)>> constraints() {
+    const double apogee_margin_m = s_.constraint_margin * (s_.max_apogee_m - s_.min_apogee_m);
+    const double q_limit_Pa = s_.max_dynamic_pressure_Pa * (1 - s_.constraint_margin);
+    const double q_alpha_limit_Pa_rad = s_.max_q_alpha_Pa_rad * (1 - s_.constraint_margin);
+    return {
+        [this, q_limit_Pa](const double* x) {
+          const auto& p = performance(x);
+          return p.success ? p.max_dynamic_pressure_Pa / q_limit_Pa - 1.0 : 10.0;
+        },
+        [this, q_alpha_limit_Pa_rad](const double* x) {
+          const auto& p = performance(x);
+          return p.success ? p.max_q_alpha_Pa_rad / q_alpha_limit_Pa_rad - 1.0 : 10.0;
+        },
+        [this, apogee_margin_m](const double* x) {
+          const auto& p = performance(x);
+          return p.success ? (s_.min_apogee_m + apogee_margin_m - p.apogee_m) / 1000.0 : 10.0;
+        },
+        [this, apogee_margin_m](const double* x) {
+          const auto& p = performance(x);
+          return p.success ? (p.apogee_m - s_.max_apogee_m + apogee_margin_m) / 1000.0 : 10.0;
+        },
+    };
+  }
+
+  /// The objective: burn-out Mach, 0 for a failed flight.
+  double objective(const double* x) {
     const auto& p = performance(x);
     return p.success ? p.burnout_mach : 0.0;
+  }
+
+  int evaluations() const { return evaluations_; }
+  const std::vector<double>& best_feasible_x() const { return best_feasible_x_; }
+
+ private:
+  const AscentOptimizationSettings& s_;
+  std::size_t n_;
+  Fly fly_;
+  const Progress& progress_;
+  std::vector<double> x_;
+  AscentPerformance p_;
+  int evaluations_ = 0;
+  std::vector<double> best_feasible_x_;
+  double best_feasible_mach_ = -1.0;
+};
+
+/// Runs COBYLA from x0 (clamped to the bounds) and returns its last point and
+/// the name of its result.
+std::pair<std::vector<double>, std::string> run_cobyla(SteeringProblem& problem, const AscentOptimizationSettings& s,
+                                                       std::vector<double> x) {
+  using Fn = std::function<double(const double*)>;
+  Fn objective = [&problem](const double* xi) { return problem.objective(xi); };
+  std::vector<Fn> constraints = problem.constraints();
+  const auto trampoline = [](unsigned, const double* xi, double*, void* data) {
+    return (*static_cast<Fn*>(data))(xi);
   };
-  const auto trampoline = [](unsigned, const double* x, double*, void* data) {
-    return (*static_cast<Fn*>(data))(x);
-  };
+  const std::size_t n = x.size();
   nlopt::opt opt(nlopt::LN_COBYLA, static_cast<unsigned>(n));
   opt.set_max_objective(trampoline, &objective);
   for (auto& c : constraints) opt.add_inequality_constraint(trampoline, &c, 1e-4);
@@ -255,7 +283,6 @@ AscentOptimizationResult AscentOptimizer::optimize(
   opt.set_xtol_rel(s.relative_tolerance);
   opt.set_maxeval(s.max_evaluations);
   opt.set_initial_step(s.initial_step_rad);
-  std::vector<double> x = x0;
   for (double& xi : x) xi = std::clamp(xi, s.min_pitch_rad, s.max_pitch_rad);
   double best = 0.0;
   nlopt::result result;
@@ -264,13 +291,26 @@ AscentOptimizationResult AscentOptimizer::optimize(
   } catch (const nlopt::roundoff_limited&) {
     result = nlopt::ROUNDOFF_LIMITED;
   }
-  out.nlopt_result = result == nlopt::ROUNDOFF_LIMITED ? "roundoff limited" : nlopt_result_name(result);
-  if (!best_feasible_x.empty()) x = best_feasible_x;
+  return {x, result == nlopt::ROUNDOFF_LIMITED ? "roundoff limited" : nlopt_result_name(result)};
+}
+
+}  // namespace
+
+AscentOptimizationResult AscentOptimizer::optimize(
+    const std::function<void(int, const AscentPerformance&)>& progress) const {
+  AscentOptimizationResult out;
+  const std::vector<double> x0 = initial_knots();
+  out.initial = fly(steering(x0));
+  SteeringProblem problem(
+      settings_, x0.size(), [this](const std::vector<double>& x) { return fly(steering(x)); }, progress);
+  auto [x, result_name] = run_cobyla(problem, settings_, x0);
+  out.nlopt_result = result_name;
+  if (!problem.best_feasible_x().empty()) x = problem.best_feasible_x();
   out.knot_pitch_rad = x;
   out.guidance = steering(x);
   out.optimum = fly(out.guidance);
-  out.evaluations = evaluations;
-  out.feasible = meets_constraints(out.optimum);
+  out.evaluations = problem.evaluations();
+  out.feasible = problem.meets_constraints(out.optimum);
   return out;
 }
 
