@@ -38,14 +38,14 @@
 // file> ...)") until h5clear -s is run. Rows appended after the last flush are
 // lost in a crash; events are written to the file at once but, like rows, are
 // only made durable by flush().
-// Known gap, measured: a process killed DURING a flush can leave a file whose
-// chunk index points past the end of file its superblock records (HDF5 1.10
-// writes the superblock, with that end, after the other metadata): reading
-// then fails with "addr overflow". 1 in 100 to 2 in 150 SIGKILLs of a 100 Hz
-// run here, with HDF5's default chunk cache and with ours alike (session 9;
-// tests/sim/run/reliability_run_test.cpp). Fewer flushes narrow it (the
-// recorder's events share flushes in bursts); HDF5's SWMR mode, or reserving
-// file space ahead of each flush, would be the ways to close it.
+// Known gap: a process killed DURING a flush can leave a file whose chunk
+// index points past the end of file its superblock records (HDF5 1.10 writes
+// the superblock, with that end, after the other metadata): reading then
+// fails with "addr overflow". It happens whatever the chunk cache
+// (docs/performance.md, Crash robustness, has the kill counts). Fewer flushes
+// narrow it (the recorder's events share flushes in bursts); HDF5's SWMR
+// mode, or reserving file space ahead of each flush, would be the ways to
+// close it.
 //
 // Full disk: before a block that starts new chunks (the only writes that grow
 // the file by more than a little metadata) the writer checks the folder's free
@@ -100,16 +100,14 @@ class TrajectoryWriter {
   /// [bytes] room kept free beyond the next block: chunk index, events, attributes.
   static constexpr double kRoomMarginBytes = 1024.0 * 1024.0;
   /// [rows] default write block. HDF5's per-dataset work (set extent, select,
-  /// write, flush) is paid once per block and dataset: at 1024 rows it was 1.3 G
-  /// instructions of a 100 Hz mission (106,000 rows, 120 datasets; callgrind),
-  /// at 8192 rows one eighth of that. A block of the WBRV mission's 123-value
-  /// rows is 8 MB of buffer.
+  /// write, flush) is paid once per block and dataset, so a long block makes it
+  /// a small part of a 100 Hz run (docs/performance.md, Output). A block of the
+  /// WBRV mission's 123-value rows is 8 MB of buffer.
   static constexpr std::size_t kDefaultBlockRows = 8192;
   /// [rows] default chunk length, used when it divides block_rows (otherwise
   /// the chunk is the block). Every flush between blocks (one per event and per
-  /// second) writes each dataset's partial last chunk whole: with 8192-row
-  /// chunks the mission's 36 event flushes wrote 8 MB each (strace: 235 MB
-  /// written for a 70 MB file at 100 Hz, 8 MB files at 1 Hz).
+  /// second) writes each dataset's partial last chunk whole, so chunks as
+  /// long as the block would rewrite most of a block at every event flush.
   static constexpr std::size_t kDefaultChunkRows = 1024;
   /// [bytes] each dataset's chunk cache, and its hash slots (a prime; HDF5's
   /// default is 1 MiB and 521): see create_extendible_dataset.

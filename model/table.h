@@ -59,7 +59,8 @@
 //            linearly with the end node's value and slope (C1 at the end).
 //   Why: a right-hand side built of linear tables has a kink at every
 //   breakpoint the trajectory crosses; an adaptive integrator of order q
-//   fails an error test and restarts its order at each (Performance, README).
+//   fails an error test and restarts its order at each (docs/performance.md,
+//   C1 tables).
 //   With C1 cubics the first derivative of f is continuous.
 //
 // Lookup is const, allocation-free and keeps no cache (no "last index"), so a

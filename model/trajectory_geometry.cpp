@@ -28,8 +28,7 @@ GroundRange GroundTrack::range(double lat, double lon) const {
   // The right spherical triangle of the file comment in vectors: with P the
   // sub-vehicle point, cos d = P.L, sin d cos(b - A) = P.T, sin d sin(b - A) =
   // P.right. Two sine-cosine pairs, an atan2 and an asin against the
-  // haversine and bearing's eleven calls: 1,040 -> about 400 instructions a
-  // call, two calls an output row (callgrind).
+  // haversine and bearing's eleven calls; it runs twice an output row.
   const double sin_lat = std::sin(lat), cos_lat = std::cos(lat);
   const double dlon = lon - lon0_;
   const Eigen::Vector3d P(cos_lat * std::cos(dlon), cos_lat * std::sin(dlon), sin_lat);

@@ -107,8 +107,8 @@ class US1976Atmosphere final : public Atmosphere {
   static constexpr double kMaxAltitude_m = 1000000.0;  ///< [m] upper edge of the domain
   static constexpr double kEarthRadius_m = 6356766.0;  ///< [m] r0 of H(Z) (report Table 2)
 
-  /// Precomputes the layer base values; the 86-1000 km tables (25 ms) are
-  /// built once per process, at the first altitude above 86 km.
+  /// Precomputes the layer base values; the 86-1000 km tables are built once
+  /// per process, at the first altitude above 86 km.
   explicit US1976Atmosphere(US1976AtmosphereConfig config = {});
 
   /// Ambient state at geometric altitude [m]; see the file comment.

@@ -77,9 +77,10 @@
 // into it (its located Mach and alpha and its last look-ups) and nothing
 // else.
 //
-// Cost (callgrind, README Performance): the build-up is about 120 3-D table
-// look-ups per model evaluation of the mission (the loads, the trim moment
-// at zero deflections, L/D at the scheduled alpha, the control derivatives).
+// Cost (docs/performance.md, Shared table searches): the build-up is about
+// 120 3-D table look-ups per model evaluation of the mission (the loads, the
+// trim moment at zero deflections, L/D at the scheduled alpha, the control
+// derivatives).
 // Mach and alpha are located once per grid and Condition; the tables with
 // the deflection axis held at 0 are built at construction (TableSlice), so
 // a look-up at zero deflection is a 2-D blend with the same arithmetic.

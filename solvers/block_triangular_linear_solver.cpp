@@ -379,8 +379,8 @@ void gather(Content& c, const double* a) {
   for (Index k = 0; k < c.blocks; ++k) {
     const Index size = block_start[k + 1] - block_start[k];
     // Column by column, not the whole workspace at once: a fill of the whole
-    // (10 kB for a block of 35) becomes memset's `rep stosb`, which callgrind
-    // counts as one instruction per byte.
+    // (10 kB for a block of 35) becomes memset's `rep stosb`, slow to start
+    // for a fill this short.
     for (double* target = lu + lu_start[k]; target < lu + lu_start[k + 1]; target += size) {
       std::fill(target, target + size, 0.0);
     }

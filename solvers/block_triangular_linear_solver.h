@@ -6,9 +6,9 @@
 // Why: on the WBRV mission (60 states) M has 300-500 nonzeros of 3600, and its
 // strongly connected components are one block of 23-39 states plus ~15 2x2
 // blocks and ~10 singletons. Dense LU of the whole matrix
-// (solvers/eigen_dense_linear_solver.h) costs ~265k instructions per
-// factorisation, the largest single cost of the run; the diagonal blocks cost
-// a fraction of that (LU is cubic in the block size). It is the same
+// (solvers/eigen_dense_linear_solver.h) was the largest single cost of the
+// run (docs/performance.md, Linear algebra); the diagonal blocks cost a
+// fraction of that (LU is cubic in the block size). It is the same
 // mathematics: a symmetric permutation P M P^T that is block lower
 // triangular, whose determinant is the product of its diagonal blocks', so M
 // is singular exactly when one of its blocks is; factoring the blocks is an

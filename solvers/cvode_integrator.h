@@ -38,7 +38,7 @@
 //   with its text in the failure message. After a fatal return every further
 //   call fails too and the run ends at once: SUNDIALS 6.4's fixed-point solver
 //   (Adams) takes a -1 for a convergence failure and would otherwise retry
-//   with ever smaller steps (measured here).
+//   with ever smaller steps.
 // - kRecoverable makes CVODE retry with a smaller step. If it persists (a
 //   domain edge), CVODE creeps towards it until t + h == t and the run ends
 //   by max_steps, with CVODE's warning quoted in the message.

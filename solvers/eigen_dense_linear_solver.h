@@ -5,8 +5,8 @@
 // SUNDIALS' own SUNLinSol_Dense (SUNDlsMat_denseGETRF / GETRS).
 //
 // Why: on the WBRV mission (60 states) SUNLinSol_Dense's factorisation and
-// triangular solves took 35 % of all instructions (callgrind, README
-// Performance): its column loops go through a double** per column and are
+// triangular solves were the largest cost of the run (docs/performance.md,
+// Linear algebra): its column loops go through a double** per column and are
 // not vectorised. Eigen's LU on the same column-major storage (a Map of the
 // SUNDenseMatrix data, no copy of the matrix besides the LU's own) does the
 // same arithmetic (Gaussian elimination with row partial pivoting: Golub &

@@ -6,9 +6,9 @@
 // done with Eigen on the same column-major storage instead of SUNDIALS'
 // element loops through a double* per column.
 //
-// Why: on the WBRV mission (60 states, 3,657 setups) the two took 10.8 % of
-// all instructions, 101,000 per setup for 3,600 elements (callgrind, README
-// Performance). The arithmetic is the same element by element (c a_ij, then
+// Why: on the WBRV mission (60 states, thousands of setups) the two were a
+// tenth of the run's work (docs/performance.md, Newton-matrix operations),
+// through element loops that do not vectorise. The arithmetic is the same element by element (c a_ij, then
 // + 1 on the diagonal; a copy is a copy), so results are bit for bit those
 // of SUNDIALS' ops.
 //

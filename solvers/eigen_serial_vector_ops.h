@@ -3,15 +3,14 @@
 // of SUNDIALS.
 //
 // Why: the Debian 12 SUNDIALS 6.4 libraries are compiled without
-// optimisation: every element of N_VLinearSum_Serial goes through the stack,
-// about 20 instructions, 1,250 per call on the WBRV mission's 60 states.
+// optimisation: every element of N_VLinearSum_Serial goes through the stack.
 // CVODE calls the vector operations q(q+1)/2 times per step in its predictor
 // (N_VLinearSum, z = x + y with z == x), in the corrector and error test
 // (N_VLinearSum, N_VScale, N_VWrmsNorm), in the Nordsieck updates
 // (N_VScaleAddMulti, N_VScaleVectorArray) and for every interpolated output
 // row and root-finding point (CVodeGetDky: N_VLinearCombination of q+1
-// vectors); callgrind put N_VLinearSum_Serial alone at 10 % of the
-// instructions of a 100 Hz run (README Performance).
+// vectors), so they are a large part of a run (docs/performance.md, Vector
+// operations).
 //
 // What: use_eigen_serial_vector_ops(v) replaces these operations of v:
 //   elementwise  linearsum, const, prod, div, scale, abs, inv, addconst, with
