@@ -31,8 +31,9 @@ struct InputRange {
 
 /// Slightly beyond each table's breakpoints, so the held ends are timed too.
 constexpr InputRange kRanges[] = {
-    {"vt", 100.0, 900.0}, {"alpha", -15.0, 50.0}, {"beta", -35.0, 35.0}, {"p", -1.0, 1.0}, {"q", -1.0, 1.0},
-    {"r", -1.0, 1.0},     {"el", -30.0, 30.0},    {"ail", -25.0, 25.0},  {"rdr", -35.0, 35.0},
+    {"vt", 100.0, 900.0}, {"alpha", -15.0, 50.0}, {"beta", -35.0, 35.0},
+    {"p", -1.0, 1.0},     {"q", -1.0, 1.0},       {"r", -1.0, 1.0},
+    {"el", -30.0, 30.0},  {"ail", -25.0, 25.0},   {"rdr", -35.0, 35.0},
 };
 constexpr const char* kCoefficients[] = {"cx", "cy", "cz", "cl", "cm", "cn"};
 
@@ -42,8 +43,8 @@ int main(int argc, char** argv) {
   CLI::App app{"Cost of one evaluation of the NESC F-16 DAVE-ML aero model"};
   long calls = 2'000'000;
   int repeat = 5;
-  std::string path =
-      std::string(RLVSIM_SOURCE_DIR_BENCH) + "/../shared/validation/nesc/All_models/F16_package/F16_S119_source/F16_aero.dml";
+  std::string path = std::string(RLVSIM_SOURCE_DIR_BENCH) +
+                     "/../shared/validation/nesc/All_models/F16_package/F16_S119_source/F16_aero.dml";
   app.add_option("--calls", calls, "evaluations per timing")->check(CLI::PositiveNumber);
   app.add_option("--repeat", repeat, "timings; the median is printed")->check(CLI::PositiveNumber);
   app.add_option("--file", path, "the DAVE-ML file (F16_aero.dml or one with its inputs)");

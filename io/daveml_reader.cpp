@@ -29,9 +29,12 @@ struct Rule {
 /// kUnsupported names). MathML below <math> is checked as it is compiled.
 const std::unordered_map<std::string_view, Rule>& rules() {
   static const std::unordered_map<std::string_view, Rule> table = {
-      {"DAVEfunc", {{}, {"fileHeader", "variableDef", "breakpointDef", "griddedTableDef", "function", "checkData"}}},
-      {"fileHeader", {{"name"}, {"author", "creationDate", "fileCreationDate", "fileVersion", "description",
-                                 "reference", "modificationRecord", "provenance"}}},
+      {"DAVEfunc",
+       {{}, {"fileHeader", "variableDef", "breakpointDef", "griddedTableDef", "function", "checkData"}}},
+      {"fileHeader",
+       {{"name"},
+        {"author", "creationDate", "fileCreationDate", "fileVersion", "description", "reference",
+         "modificationRecord", "provenance"}}},
       {"author", {{"name", "org", "xns", "email"}, {"address", "contactInfo"}}},
       {"address", {{}, {}, true}},
       {"contactInfo", {{"contactInfoType", "contactLocation"}, {}, true}},
@@ -39,27 +42,38 @@ const std::unordered_map<std::string_view, Rule>& rules() {
       {"fileCreationDate", {{"date"}, {}}},
       {"fileVersion", {{}, {}, true}},
       {"description", {{}, {}, true}},
-      {"reference", {{"refID", "author", "title", "classification", "accession", "date", "xlink:href", "xlink:type",
-                      "href"}, {"description"}}},
+      {"reference",
+       {{"refID", "author", "title", "classification", "accession", "date", "xlink:href", "xlink:type",
+         "href"},
+        {"description"}}},
       {"modificationRecord", {{"modID", "date", "refID"}, {"author", "description", "extraDocRef"}}},
       {"extraDocRef", {{"refID"}, {}}},
-      {"provenance", {{"provID"}, {"author", "creationDate", "documentRef", "modificationRef", "description"}}},
+      {"provenance",
+       {{"provID"}, {"author", "creationDate", "documentRef", "modificationRef", "description"}}},
       {"documentRef", {{"refID", "docID", "modID"}, {}}},
       {"modificationRef", {{"modID"}, {}}},
-      {"variableDef", {{"name", "varID", "units", "axisSystem", "sign", "alias", "symbol", "initialValue", "minValue",
-                        "maxValue"},
-                       {"description", "calculation", "isInput", "isControl", "isDisturbance", "isState",
-                        "isStateDeriv", "isOutput", "isStdAIAA", "provenance"}}},
+      {"variableDef",
+       {{"name", "varID", "units", "axisSystem", "sign", "alias", "symbol", "initialValue", "minValue",
+         "maxValue"},
+        {"description", "calculation", "isInput", "isControl", "isDisturbance", "isState", "isStateDeriv",
+         "isOutput", "isStdAIAA", "provenance"}}},
       {"calculation", {{}, {"math"}}},
-      {"isInput", {}}, {"isControl", {}}, {"isDisturbance", {}}, {"isState", {}},
-      {"isStateDeriv", {}}, {"isOutput", {}}, {"isStdAIAA", {}},
+      {"isInput", {}},
+      {"isControl", {}},
+      {"isDisturbance", {}},
+      {"isState", {}},
+      {"isStateDeriv", {}},
+      {"isOutput", {}},
+      {"isStdAIAA", {}},
       {"breakpointDef", {{"name", "bpID", "units"}, {"description", "bpVals"}}},
       {"bpVals", {{}, {}, true}},
-      {"griddedTableDef", {{"name", "gtID", "units"}, {"description", "provenance", "breakpointRefs", "dataTable"}}},
+      {"griddedTableDef",
+       {{"name", "gtID", "units"}, {"description", "provenance", "breakpointRefs", "dataTable"}}},
       {"breakpointRefs", {{}, {"bpRef"}}},
       {"bpRef", {{"bpID"}, {}}},
       {"dataTable", {{}, {}, true}},
-      {"function", {{"name"}, {"description", "provenance", "independentVarRef", "dependentVarRef", "functionDefn"}}},
+      {"function",
+       {{"name"}, {"description", "provenance", "independentVarRef", "dependentVarRef", "functionDefn"}}},
       {"independentVarRef", {{"varID", "min", "max", "extrapolate", "interpolate"}, {}}},
       {"dependentVarRef", {{"varID"}, {}}},
       {"functionDefn", {{"name"}, {"griddedTableRef", "griddedTableDef"}}},
@@ -111,7 +125,8 @@ std::string_view name_of(const xmlNode* n) { return reinterpret_cast<const char*
 
 std::string attribute_name(const xmlAttr* a) {
   std::string name = reinterpret_cast<const char*>(a->name);
-  if (a->ns != nullptr && a->ns->prefix != nullptr) name = reinterpret_cast<const char*>(a->ns->prefix) + (":" + name);
+  if (a->ns != nullptr && a->ns->prefix != nullptr)
+    name = reinterpret_cast<const char*>(a->ns->prefix) + (":" + name);
   return name;
 }
 
@@ -136,7 +151,8 @@ std::string join(const std::vector<std::string_view>& words) {
 }
 
 bool blank(std::string_view s) {
-  return std::all_of(s.begin(), s.end(), [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; });
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; });
 }
 
 std::string trim(std::string_view s) {
@@ -177,10 +193,11 @@ class Reader {
       if (c->type != XML_ELEMENT_NODE) continue;
       const auto& allowed = rule->second.children;
       if (std::find(allowed.begin(), allowed.end(), name_of(c)) == allowed.end()) {
-        const bool unsupported = std::find(kUnsupported.begin(), kUnsupported.end(), name_of(c)) != kUnsupported.end();
-        fail(c, unsupported
-                    ? "not supported by this reader (docs/daveml.md)"
-                    : "unknown element inside <" + std::string(name_of(n)) + "> (expected one of: " + join(allowed) + ")");
+        const bool unsupported =
+            std::find(kUnsupported.begin(), kUnsupported.end(), name_of(c)) != kUnsupported.end();
+        fail(c, unsupported ? "not supported by this reader (docs/daveml.md)"
+                            : "unknown element inside <" + std::string(name_of(n)) +
+                                  "> (expected one of: " + join(allowed) + ")");
       }
       if (name_of(c) != "math") check_structure(c);
     }
@@ -222,7 +239,8 @@ class Reader {
   std::string text(const xmlNode* n) const {
     std::string out;
     for (const xmlNode* c = n->children; c != nullptr; c = c->next) {
-      if (c->type == XML_TEXT_NODE || c->type == XML_CDATA_SECTION_NODE) out += reinterpret_cast<const char*>(c->content);
+      if (c->type == XML_TEXT_NODE || c->type == XML_CDATA_SECTION_NODE)
+        out += reinterpret_cast<const char*>(c->content);
     }
     return trim(out);
   }
@@ -247,7 +265,8 @@ class Reader {
           continue;
         }
         const std::size_t j = s.find_first_of(", \t\r\n", i);
-        const std::string_view token = s.substr(i, j == std::string_view::npos ? std::string_view::npos : j - i);
+        const std::string_view token =
+            s.substr(i, j == std::string_view::npos ? std::string_view::npos : j - i);
         out.push_back(number(n, "value " + std::to_string(out.size()), token, at));
         i += token.size();
       }
@@ -291,8 +310,8 @@ class Reader {
   }
 
   DavemlBreakpointSet breakpoint_set(const xmlNode* n) const {
-    return {required_attribute(n, "bpID"), attribute(n, "name").value_or(""), attribute(n, "units").value_or(""),
-            numbers(required_child(n, "bpVals")), line(n)};
+    return {required_attribute(n, "bpID"), attribute(n, "name").value_or(""),
+            attribute(n, "units").value_or(""), numbers(required_child(n, "bpVals")), line(n)};
   }
 
   DavemlGriddedTable gridded_table(const xmlNode* n) const {
@@ -316,10 +335,13 @@ class Reader {
     in.max = number_attribute(n, "max");
     const std::string extrapolate = attribute(n, "extrapolate").value_or("neither");
     static const std::unordered_map<std::string, DavemlExtrapolate> kWords = {
-        {"neither", DavemlExtrapolate::kNeither}, {"min", DavemlExtrapolate::kMin},
-        {"max", DavemlExtrapolate::kMax}, {"both", DavemlExtrapolate::kBoth}};
+        {"neither", DavemlExtrapolate::kNeither},
+        {"min", DavemlExtrapolate::kMin},
+        {"max", DavemlExtrapolate::kMax},
+        {"both", DavemlExtrapolate::kBoth}};
     const auto it = kWords.find(extrapolate);
-    if (it == kWords.end()) fail(n, "extrapolate: expected neither, min, max or both, got '" + extrapolate + "'");
+    if (it == kWords.end())
+      fail(n, "extrapolate: expected neither, min, max or both, got '" + extrapolate + "'");
     in.extrapolate = it->second;
     const std::string interpolate = attribute(n, "interpolate").value_or("linear");
     if (interpolate != "linear") {
@@ -438,12 +460,14 @@ class Reader {
       const std::vector<const xmlNode*> parts = element_children(c);
       if (name_of(c) == "piece") {
         if (m.has_otherwise) fail(c, "expected no <piece> after <otherwise>");
-        if (parts.size() != 2) fail(c, "expected a value and a condition, got " + std::to_string(parts.size()) + " elements");
+        if (parts.size() != 2)
+          fail(c, "expected a value and a condition, got " + std::to_string(parts.size()) + " elements");
         m.args.push_back(expression(parts[0]));
         m.args.push_back(expression(parts[1]));
       } else if (name_of(c) == "otherwise") {
         if (m.has_otherwise) fail(c, "expected one <otherwise>");
-        if (parts.size() != 1) fail(c, "expected one value, got " + std::to_string(parts.size()) + " elements");
+        if (parts.size() != 1)
+          fail(c, "expected one value, got " + std::to_string(parts.size()) + " elements");
         m.args.push_back(expression(parts[0]));
         m.has_otherwise = true;
       } else {
@@ -472,7 +496,8 @@ class Reader {
       m.op = MathOp::kAtan2;
     } else if (const auto op = math_operators().find(name_of(head)); op != math_operators().end()) {
       reject_attributes(head);
-      if (!text(head).empty() || !element_children(head).empty()) fail(head, "expected an empty operator element");
+      if (!text(head).empty() || !element_children(head).empty())
+        fail(head, "expected an empty operator element");
       m.op = op->second;
     } else {
       fail(head, "unknown MathML operator (expected one of the operators in docs/daveml.md)");
@@ -495,7 +520,8 @@ struct ContextFree {
 };
 
 std::unique_ptr<xmlDoc, DocFree> parse_xml(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw DavemlError(path, 0, "file", "cannot be read (no such file)");
+  if (!std::filesystem::is_regular_file(path))
+    throw DavemlError(path, 0, "file", "cannot be read (no such file)");
   xmlInitParser();
   std::unique_ptr<xmlParserCtxt, ContextFree> context(xmlNewParserCtxt());
   if (!context) throw DavemlError(path, 0, "file", "libxml2 could not make a parser context");
@@ -517,7 +543,8 @@ DavemlFile read_daveml_file(const std::string& path) {
   const xmlNode* root = xmlDocGetRootElement(doc.get());
   const Reader r(path);
   if (root == nullptr || name_of(root) != "DAVEfunc") {
-    throw DavemlError(path, root != nullptr ? Reader::line(root) : 0, root != nullptr ? std::string(name_of(root)) : "xml",
+    throw DavemlError(path, root != nullptr ? Reader::line(root) : 0,
+                      root != nullptr ? std::string(name_of(root)) : "xml",
                       "expected the root element <DAVEfunc>");
   }
   r.check_structure(root);

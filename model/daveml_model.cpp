@@ -18,13 +18,33 @@ std::string one_line(std::string text) {
   return text;
 }
 
+/// The n-ary operators and piecewise (DavemlModel::eval_many).
+bool is_many(MathOp op) {
+  switch (op) {
+    case MathOp::kPlus:
+    case MathOp::kTimes:
+    case MathOp::kMin:
+    case MathOp::kMax:
+    case MathOp::kAnd:
+    case MathOp::kOr:
+    case MathOp::kXor:
+    case MathOp::kPiecewise:
+      return true;
+    default:
+      return false;
+  }
+}
+
 /// The operand counts an operator accepts: [min, max].
 std::pair<std::size_t, std::size_t> arity(MathOp op) {
   constexpr std::size_t kMany = std::numeric_limits<std::size_t>::max();
+  if (is_many(op)) return {1, kMany};
   switch (op) {
     case MathOp::kNumber:
-    case MathOp::kVariable: return {0, 0};
-    case MathOp::kMinus: return {1, 2};
+    case MathOp::kVariable:
+      return {0, 0};
+    case MathOp::kMinus:
+      return {1, 2};
     case MathOp::kDivide:
     case MathOp::kPower:
     case MathOp::kAtan2:
@@ -33,16 +53,10 @@ std::pair<std::size_t, std::size_t> arity(MathOp op) {
     case MathOp::kLt:
     case MathOp::kLeq:
     case MathOp::kGt:
-    case MathOp::kGeq: return {2, 2};
-    case MathOp::kPlus:
-    case MathOp::kTimes:
-    case MathOp::kMin:
-    case MathOp::kMax:
-    case MathOp::kAnd:
-    case MathOp::kOr:
-    case MathOp::kXor:
-    case MathOp::kPiecewise: return {1, kMany};
-    default: return {1, 1};  // the unary functions and not
+    case MathOp::kGeq:
+      return {2, 2};
+    default:
+      return {1, 1};  // the unary functions and not
   }
 }
 
@@ -63,40 +77,74 @@ DavemlError::DavemlError(std::string source, int line, std::string element, std:
 
 std::string_view math_op_name(MathOp op) {
   switch (op) {
-    case MathOp::kNumber: return "cn";
-    case MathOp::kVariable: return "ci";
-    case MathOp::kPlus: return "plus";
-    case MathOp::kMinus: return "minus";
-    case MathOp::kTimes: return "times";
-    case MathOp::kDivide: return "divide";
-    case MathOp::kPower: return "power";
-    case MathOp::kAbs: return "abs";
-    case MathOp::kSqrt: return "root";
-    case MathOp::kExp: return "exp";
-    case MathOp::kLn: return "ln";
-    case MathOp::kLog10: return "log";
-    case MathOp::kFloor: return "floor";
-    case MathOp::kCeiling: return "ceiling";
-    case MathOp::kSin: return "sin";
-    case MathOp::kCos: return "cos";
-    case MathOp::kTan: return "tan";
-    case MathOp::kArcsin: return "arcsin";
-    case MathOp::kArccos: return "arccos";
-    case MathOp::kArctan: return "arctan";
-    case MathOp::kAtan2: return "atan2";
-    case MathOp::kMin: return "min";
-    case MathOp::kMax: return "max";
-    case MathOp::kEq: return "eq";
-    case MathOp::kNeq: return "neq";
-    case MathOp::kLt: return "lt";
-    case MathOp::kLeq: return "leq";
-    case MathOp::kGt: return "gt";
-    case MathOp::kGeq: return "geq";
-    case MathOp::kAnd: return "and";
-    case MathOp::kOr: return "or";
-    case MathOp::kXor: return "xor";
-    case MathOp::kNot: return "not";
-    case MathOp::kPiecewise: return "piecewise";
+    case MathOp::kNumber:
+      return "cn";
+    case MathOp::kVariable:
+      return "ci";
+    case MathOp::kPlus:
+      return "plus";
+    case MathOp::kMinus:
+      return "minus";
+    case MathOp::kTimes:
+      return "times";
+    case MathOp::kDivide:
+      return "divide";
+    case MathOp::kPower:
+      return "power";
+    case MathOp::kAbs:
+      return "abs";
+    case MathOp::kSqrt:
+      return "root";
+    case MathOp::kExp:
+      return "exp";
+    case MathOp::kLn:
+      return "ln";
+    case MathOp::kLog10:
+      return "log";
+    case MathOp::kFloor:
+      return "floor";
+    case MathOp::kCeiling:
+      return "ceiling";
+    case MathOp::kSin:
+      return "sin";
+    case MathOp::kCos:
+      return "cos";
+    case MathOp::kTan:
+      return "tan";
+    case MathOp::kArcsin:
+      return "arcsin";
+    case MathOp::kArccos:
+      return "arccos";
+    case MathOp::kArctan:
+      return "arctan";
+    case MathOp::kAtan2:
+      return "atan2";
+    case MathOp::kMin:
+      return "min";
+    case MathOp::kMax:
+      return "max";
+    case MathOp::kEq:
+      return "eq";
+    case MathOp::kNeq:
+      return "neq";
+    case MathOp::kLt:
+      return "lt";
+    case MathOp::kLeq:
+      return "leq";
+    case MathOp::kGt:
+      return "gt";
+    case MathOp::kGeq:
+      return "geq";
+    case MathOp::kAnd:
+      return "and";
+    case MathOp::kOr:
+      return "or";
+    case MathOp::kXor:
+      return "xor";
+    case MathOp::kNot:
+      return "not";
+    case MathOp::kPiecewise:
+      return "piecewise";
   }
   return "unknown";
 }
@@ -126,11 +174,13 @@ class DavemlModel::Compiler {
       const DavemlVariable& v = d_.variables[i];
       const auto [it, fresh] = m_.by_id_.emplace(v.var_id, i);
       if (!fresh) {
-        fail(v.line, "variableDef", "varID '" + v.var_id + "' is defined twice (first at line " +
-                                        std::to_string(d_.variables[it->second].line) + ")");
+        fail(v.line, "variableDef",
+             "varID '" + v.var_id + "' is defined twice (first at line " +
+                 std::to_string(d_.variables[it->second].line) + ")");
       }
       if (v.is_input && v.calculation) {
-        fail(v.line, "variableDef", "'" + v.var_id + "' is an input (isInput) and has a calculation; expected one");
+        fail(v.line, "variableDef",
+             "'" + v.var_id + "' is an input (isInput) and has a calculation; expected one");
       }
       m_.variables_.push_back({v.var_id, v.name, v.units, v.is_input, v.is_output});
       m_.defaults_.push_back(v.initial_value.value_or(0.0));
@@ -146,7 +196,8 @@ class DavemlModel::Compiler {
 
   std::size_t variable_index(const std::string& var_id, int line, std::string_view element) const {
     const auto it = m_.by_id_.find(var_id);
-    if (it == m_.by_id_.end()) fail(line, element, "variable '" + var_id + "' is not defined (no variableDef with that varID)");
+    if (it == m_.by_id_.end())
+      fail(line, element, "variable '" + var_id + "' is not defined (no variableDef with that varID)");
     return it->second;
   }
 
@@ -157,10 +208,10 @@ class DavemlModel::Compiler {
       const std::size_t out = variable_index(fn.output_var_id, fn.output_line, "dependentVarRef");
       const DavemlVariable& v = d_.variables[out];
       if (v.is_input || v.calculation || function_of_[out] != kNone) {
-        const std::string other = v.is_input      ? "it is an input (isInput)"
-                                  : v.calculation ? "it has a calculation (line " + std::to_string(v.line) + ")"
-                                                  : "function '" + d_.functions[function_of_[out]].name +
-                                                        "' also defines it";
+        const std::string other =
+            v.is_input      ? "it is an input (isInput)"
+            : v.calculation ? "it has a calculation (line " + std::to_string(v.line) + ")"
+                            : "function '" + d_.functions[function_of_[out]].name + "' also defines it";
         fail(fn.output_line, "dependentVarRef", "variable '" + v.var_id + "' is defined twice: " + other);
       }
       function_of_[out] = f;
@@ -208,7 +259,8 @@ class DavemlModel::Compiler {
       const auto start = std::find(path_.begin(), path_.end(), v);
       for (auto it = start; it != path_.end(); ++it) cycle += d_.variables[*it].var_id + " -> ";
       cycle += d_.variables[v].var_id;
-      fail(d_.variables[v].line, "variableDef", "'" + d_.variables[v].var_id + "' depends on itself: " + cycle);
+      fail(d_.variables[v].line, "variableDef",
+           "'" + d_.variables[v].var_id + "' depends on itself: " + cycle);
     }
     state_[v] = Mark::kOnPath;
     path_.push_back(v);
@@ -247,8 +299,8 @@ class DavemlModel::Compiler {
     const auto [lo, hi] = arity(math.op);
     const std::string_view name = math_op_name(math.op);
     if (math.args.size() < lo || math.args.size() > hi) {
-      fail(math.line, name, "expected " + describe_arity({lo, hi}) + " operands, got " +
-                                std::to_string(math.args.size()));
+      fail(math.line, name,
+           "expected " + describe_arity({lo, hi}) + " operands, got " + std::to_string(math.args.size()));
     }
     Node node;
     node.op = math.op;
@@ -270,7 +322,8 @@ class DavemlModel::Compiler {
     for (const DavemlGriddedTable& t : d_.tables) {
       if (t.gt_id == fn.table_ref) return t;
     }
-    fail(fn.line, "griddedTableRef", "table '" + fn.table_ref + "' is not defined (no griddedTableDef with that gtID)");
+    fail(fn.line, "griddedTableRef",
+         "table '" + fn.table_ref + "' is not defined (no griddedTableDef with that gtID)");
   }
 
   const DavemlBreakpointSet& breakpoint_set(const std::string& bp_id, int line) const {
@@ -283,9 +336,10 @@ class DavemlModel::Compiler {
   Lookup compile_lookup(const DavemlFunction& fn) {
     const DavemlGriddedTable& t = table_of(fn);
     if (fn.inputs.size() != t.bp_ids.size()) {
-      fail(fn.line, "function", "'" + fn.name + "' has " + std::to_string(fn.inputs.size()) +
-                                    " independentVarRef for a table of " + std::to_string(t.bp_ids.size()) +
-                                    " breakpoint sets; expected one per bpRef, in order");
+      fail(fn.line, "function",
+           "'" + fn.name + "' has " + std::to_string(fn.inputs.size()) +
+               " independentVarRef for a table of " + std::to_string(t.bp_ids.size()) +
+               " breakpoint sets; expected one per bpRef, in order");
     }
     std::vector<TableAxis> axes;
     std::size_t expected = 1;
@@ -294,9 +348,12 @@ class DavemlModel::Compiler {
     for (std::size_t k = 0; k < t.bp_ids.size(); ++k) {
       const DavemlBreakpointSet& bp = breakpoint_set(t.bp_ids[k], t.bp_lines[k]);
       const DavemlIndependentVar& in = fn.inputs[k];
-      const bool extrapolate_lower = in.extrapolate == DavemlExtrapolate::kMin || in.extrapolate == DavemlExtrapolate::kBoth;
-      const bool extrapolate_upper = in.extrapolate == DavemlExtrapolate::kMax || in.extrapolate == DavemlExtrapolate::kBoth;
-      const EdgePolicy edge = (extrapolate_lower || extrapolate_upper) ? EdgePolicy::kExtrapolate : EdgePolicy::kClamp;
+      const bool extrapolate_lower =
+          in.extrapolate == DavemlExtrapolate::kMin || in.extrapolate == DavemlExtrapolate::kBoth;
+      const bool extrapolate_upper =
+          in.extrapolate == DavemlExtrapolate::kMax || in.extrapolate == DavemlExtrapolate::kBoth;
+      const EdgePolicy edge =
+          (extrapolate_lower || extrapolate_upper) ? EdgePolicy::kExtrapolate : EdgePolicy::kClamp;
       axes.push_back({bp.bp_id, bp.values, edge, TableInterpolation::kLinear});
       double lower = in.min.value_or(-kInf), upper = in.max.value_or(kInf);
       if (!extrapolate_lower && !bp.values.empty()) lower = std::max(lower, bp.values.front());
@@ -307,11 +364,13 @@ class DavemlModel::Compiler {
       expected *= bp.values.size();
       shape += (k > 0 ? " x " : "") + bp.bp_id + " (" + std::to_string(bp.values.size()) + ")";
     }
-    const std::string label = !t.gt_id.empty() ? t.gt_id : !t.name.empty() ? t.name : "of function " + fn.name;
+    const std::string label = !t.gt_id.empty()  ? t.gt_id
+                              : !t.name.empty() ? t.name
+                                                : "of function " + fn.name;
     if (t.values.size() != expected) {
-      fail(t.data_line, "dataTable", "table '" + label + "' has " +
-                                         std::to_string(t.values.size()) + " values; expected " +
-                                         std::to_string(expected) + " = " + shape);
+      fail(t.data_line, "dataTable",
+           "table '" + label + "' has " + std::to_string(t.values.size()) + " values; expected " +
+               std::to_string(expected) + " = " + shape);
     }
     try {
       lookup.table = Table(label, std::move(axes), t.values);
@@ -361,79 +420,116 @@ inline double limit(double x, double lower, double upper) {
   return x;
 }
 
+/// The unary functions and not, at x.
+double unary(MathOp op, double x) {
+  switch (op) {
+    case MathOp::kAbs:
+      return std::fabs(x);
+    case MathOp::kSqrt:
+      return std::sqrt(x);
+    case MathOp::kExp:
+      return std::exp(x);
+    case MathOp::kLn:
+      return std::log(x);
+    case MathOp::kLog10:
+      return std::log10(x);
+    case MathOp::kFloor:
+      return std::floor(x);
+    case MathOp::kCeiling:
+      return std::ceil(x);
+    case MathOp::kSin:
+      return std::sin(x);
+    case MathOp::kCos:
+      return std::cos(x);
+    case MathOp::kTan:
+      return std::tan(x);
+    case MathOp::kArcsin:
+      return std::asin(x);
+    case MathOp::kArccos:
+      return std::acos(x);
+    case MathOp::kArctan:
+      return std::atan(x);
+    case MathOp::kNot:
+      return truth(x == 0.0);
+    default:
+      return std::numeric_limits<double>::quiet_NaN();  // not unary: arity() keeps it out
+  }
+}
+
 }  // namespace
 
-// Operands are evaluated only as the operator needs them: and, or and
-// piecewise stop at the first operand that decides the result.
 double DavemlModel::eval(const Node& node, const double* values) const {
   const Node* a = nodes_.data() + node.first;
   const auto arg = [&](std::size_t k) { return eval(a[k], values); };
   switch (node.op) {
-    case MathOp::kNumber: return node.number;
-    case MathOp::kVariable: return values[node.variable];
-    case MathOp::kPlus: {
-      double s = arg(0);
-      for (std::uint32_t k = 1; k < node.count; ++k) s += arg(k);
-      return s;
-    }
-    case MathOp::kMinus: return node.count == 1 ? -arg(0) : arg(0) - arg(1);
-    case MathOp::kTimes: {
-      double p = arg(0);
-      for (std::uint32_t k = 1; k < node.count; ++k) p *= arg(k);
-      return p;
-    }
-    case MathOp::kDivide: return arg(0) / arg(1);
-    case MathOp::kPower: return std::pow(arg(0), arg(1));
-    case MathOp::kAbs: return std::fabs(arg(0));
-    case MathOp::kSqrt: return std::sqrt(arg(0));
-    case MathOp::kExp: return std::exp(arg(0));
-    case MathOp::kLn: return std::log(arg(0));
-    case MathOp::kLog10: return std::log10(arg(0));
-    case MathOp::kFloor: return std::floor(arg(0));
-    case MathOp::kCeiling: return std::ceil(arg(0));
-    case MathOp::kSin: return std::sin(arg(0));
-    case MathOp::kCos: return std::cos(arg(0));
-    case MathOp::kTan: return std::tan(arg(0));
-    case MathOp::kArcsin: return std::asin(arg(0));
-    case MathOp::kArccos: return std::acos(arg(0));
-    case MathOp::kArctan: return std::atan(arg(0));
-    case MathOp::kAtan2: return std::atan2(arg(0), arg(1));
-    case MathOp::kMin:
-    case MathOp::kMax: {
-      double r = arg(0);
-      for (std::uint32_t k = 1; k < node.count; ++k) {
-        const double x = arg(k);
-        r = node.op == MathOp::kMin ? std::fmin(r, x) : std::fmax(r, x);
-      }
+    case MathOp::kNumber:
+      return node.number;
+    case MathOp::kVariable:
+      return values[node.variable];
+    case MathOp::kMinus:
+      return node.count == 1 ? -arg(0) : arg(0) - arg(1);
+    case MathOp::kDivide:
+      return arg(0) / arg(1);
+    case MathOp::kPower:
+      return std::pow(arg(0), arg(1));
+    case MathOp::kAtan2:
+      return std::atan2(arg(0), arg(1));
+    case MathOp::kEq:
+      return truth(arg(0) == arg(1));
+    case MathOp::kNeq:
+      return truth(arg(0) != arg(1));
+    case MathOp::kLt:
+      return truth(arg(0) < arg(1));
+    case MathOp::kLeq:
+      return truth(arg(0) <= arg(1));
+    case MathOp::kGt:
+      return truth(arg(0) > arg(1));
+    case MathOp::kGeq:
+      return truth(arg(0) >= arg(1));
+    default:
+      return is_many(node.op) ? eval_many(node, values) : unary(node.op, arg(0));
+  }
+}
+
+// Operands are evaluated only as the operator needs them: and, or and
+// piecewise stop at the first operand that decides the result.
+double DavemlModel::eval_many(const Node& node, const double* values) const {
+  const Node* a = nodes_.data() + node.first;
+  const auto arg = [&](std::size_t k) { return eval(a[k], values); };
+  double r = arg(0);
+  switch (node.op) {
+    case MathOp::kPlus:
+      for (std::uint32_t k = 1; k < node.count; ++k) r += arg(k);
       return r;
-    }
-    case MathOp::kEq: return truth(arg(0) == arg(1));
-    case MathOp::kNeq: return truth(arg(0) != arg(1));
-    case MathOp::kLt: return truth(arg(0) < arg(1));
-    case MathOp::kLeq: return truth(arg(0) <= arg(1));
-    case MathOp::kGt: return truth(arg(0) > arg(1));
-    case MathOp::kGeq: return truth(arg(0) >= arg(1));
+    case MathOp::kTimes:
+      for (std::uint32_t k = 1; k < node.count; ++k) r *= arg(k);
+      return r;
+    case MathOp::kMin:
+      for (std::uint32_t k = 1; k < node.count; ++k) r = std::fmin(r, arg(k));
+      return r;
+    case MathOp::kMax:
+      for (std::uint32_t k = 1; k < node.count; ++k) r = std::fmax(r, arg(k));
+      return r;
     case MathOp::kAnd:
-      for (std::uint32_t k = 0; k < node.count; ++k) if (arg(k) == 0.0) return 0.0;
-      return 1.0;
+      for (std::uint32_t k = 1; k < node.count && r != 0.0; ++k) r = arg(k);
+      return truth(r != 0.0);
     case MathOp::kOr:
-      for (std::uint32_t k = 0; k < node.count; ++k) if (arg(k) != 0.0) return 1.0;
-      return 0.0;
+      for (std::uint32_t k = 1; k < node.count && r == 0.0; ++k) r = arg(k);
+      return truth(r != 0.0);
     case MathOp::kXor: {
-      bool odd = false;
-      for (std::uint32_t k = 0; k < node.count; ++k) odd ^= (arg(k) != 0.0);
+      bool odd = r != 0.0;
+      for (std::uint32_t k = 1; k < node.count; ++k) odd ^= (arg(k) != 0.0);
       return truth(odd);
     }
-    case MathOp::kNot: return truth(arg(0) == 0.0);
-    case MathOp::kPiecewise: {
-      const std::uint32_t pairs = node.has_otherwise ? node.count - 1 : node.count;
-      for (std::uint32_t k = 0; k < pairs; k += 2) {
+    default: {  // kPiecewise: value, condition pairs, then the otherwise value if any
+      if (node.has_otherwise && node.count == 1) return r;
+      const std::uint32_t pairs_end = node.has_otherwise ? node.count - 1 : node.count;
+      for (std::uint32_t k = 0; k < pairs_end; k += 2) {
         if (arg(k + 1) != 0.0) return arg(k);
       }
       return node.has_otherwise ? arg(node.count - 1) : std::numeric_limits<double>::quiet_NaN();
     }
   }
-  return std::numeric_limits<double>::quiet_NaN();
 }
 
 void DavemlModel::evaluate(std::span<double> values) const {
@@ -445,13 +541,20 @@ void DavemlModel::evaluate(std::span<double> values) const {
   for (const Step& step : steps_) {
     double x = 0.0;
     switch (step.kind) {
-      case StepKind::kConstant: x = step.constant; break;
-      case StepKind::kInput: x = v[step.variable]; break;
-      case StepKind::kCalculation: x = eval(nodes_[step.index], v); break;
+      case StepKind::kConstant:
+        x = step.constant;
+        break;
+      case StepKind::kInput:
+        x = v[step.variable];
+        break;
+      case StepKind::kCalculation:
+        x = eval(nodes_[step.index], v);
+        break;
       case StepKind::kLookup: {
         const Lookup& l = lookups_[step.index];
         std::array<double, Table::kMaxDimensions> q{};
-        for (std::size_t k = 0; k < l.inputs.size(); ++k) q[k] = limit(v[l.inputs[k]], l.lower[k], l.upper[k]);
+        for (std::size_t k = 0; k < l.inputs.size(); ++k)
+          q[k] = limit(v[l.inputs[k]], l.lower[k], l.upper[k]);
         x = l.table(std::span<const double>(q.data(), l.inputs.size()));
         break;
       }

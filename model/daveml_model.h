@@ -74,21 +74,44 @@ class DavemlError : public std::runtime_error {
 
 /// MathML content operators and leaves the model evaluates.
 enum class MathOp : std::uint8_t {
-  kNumber,       ///< <cn>
-  kVariable,     ///< <ci>
-  kPlus,         ///< n-ary sum (0 for none)
-  kMinus,        ///< unary negation or binary difference
-  kTimes,        ///< n-ary product (1 for none)
-  kDivide,       ///< binary
-  kPower,        ///< binary, std::pow
-  kAbs, kSqrt, kExp, kLn, kLog10, kFloor, kCeiling,  ///< unary (<root/> is sqrt, <log/> base 10)
-  kSin, kCos, kTan, kArcsin, kArccos, kArctan,       ///< unary, radians
-  kAtan2,        ///< <csymbol> atan2(a, b), binary
-  kMin, kMax,    ///< n-ary, at least one argument
-  kEq, kNeq, kLt, kLeq, kGt, kGeq,  ///< binary relations: 1 or 0
-  kAnd, kOr, kXor,  ///< n-ary logic: 1 or 0
-  kNot,          ///< unary logic
-  kPiecewise,    ///< args: value0, condition0, value1, condition1, ... [, otherwise]
+  kNumber,    ///< <cn>
+  kVariable,  ///< <ci>
+  kPlus,      ///< n-ary sum
+  kMinus,     ///< unary negation or binary difference
+  kTimes,     ///< n-ary product
+  kDivide,    ///< binary
+  kPower,     ///< binary, std::pow
+  // Unary; <root/> is the square root, <log/> base 10, angles in radians.
+  kAbs,
+  kSqrt,
+  kExp,
+  kLn,
+  kLog10,
+  kFloor,
+  kCeiling,
+  kSin,
+  kCos,
+  kTan,
+  kArcsin,
+  kArccos,
+  kArctan,
+  kAtan2,  ///< <csymbol> atan2(a, b), binary
+  // n-ary, at least one operand.
+  kMin,
+  kMax,
+  // Binary relations: 1 or 0.
+  kEq,
+  kNeq,
+  kLt,
+  kLeq,
+  kGt,
+  kGeq,
+  // Logic on "not 0": 1 or 0; and, or, xor n-ary, not unary.
+  kAnd,
+  kOr,
+  kXor,
+  kNot,
+  kPiecewise,  ///< args: value0, condition0, value1, condition1, ... [, otherwise]
 };
 
 /// The MathML name of an operator ("plus", "atan2", "piecewise", ...).
@@ -97,11 +120,11 @@ std::string_view math_op_name(MathOp op);
 /// One node of a MathML expression.
 struct DavemlMath {
   MathOp op = MathOp::kNumber;
-  double number = 0.0;          ///< kNumber: the value
-  std::string variable;         ///< kVariable: the varID
-  std::vector<DavemlMath> args; ///< operands, in document order
-  bool has_otherwise = false;   ///< kPiecewise: the last argument is the otherwise value
-  int line = 0;                 ///< source line of the element
+  double number = 0.0;           ///< kNumber: the value
+  std::string variable;          ///< kVariable: the varID
+  std::vector<DavemlMath> args;  ///< operands, in document order
+  bool has_otherwise = false;    ///< kPiecewise: the last argument is the otherwise value
+  int line = 0;                  ///< source line of the element
 };
 
 struct DavemlVariable {
@@ -197,27 +220,29 @@ class DavemlModel {
   struct Node {
     MathOp op = MathOp::kNumber;
     bool has_otherwise = false;
-    std::uint32_t first = 0;  ///< index of the first operand in nodes_
-    std::uint32_t count = 0;  ///< number of operands
-    double number = 0.0;      ///< kNumber
-    std::size_t variable = 0; ///< kVariable: index into the values
+    std::uint32_t first = 0;   ///< index of the first operand in nodes_
+    std::uint32_t count = 0;   ///< number of operands
+    double number = 0.0;       ///< kNumber
+    std::size_t variable = 0;  ///< kVariable: index into the values
   };
   struct Lookup {
     Table table;
-    std::vector<std::size_t> inputs;  ///< variable indices, one per axis
-    std::vector<double> lower, upper; ///< per axis: the input is limited to [lower, upper]
+    std::vector<std::size_t> inputs;   ///< variable indices, one per axis
+    std::vector<double> lower, upper;  ///< per axis: the input is limited to [lower, upper]
   };
   enum class StepKind : std::uint8_t { kConstant, kInput, kCalculation, kLookup };
   struct Step {
     StepKind kind = StepKind::kConstant;
     std::size_t variable = 0;
-    std::size_t index = 0;  ///< kCalculation: root node; kLookup: lookups_ index
-    double constant = 0.0;  ///< kConstant
+    std::size_t index = 0;                    ///< kCalculation: root node; kLookup: lookups_ index
+    double constant = 0.0;                    ///< kConstant
     double min_value = 0.0, max_value = 0.0;  ///< the variable's limits (-inf, +inf if none)
   };
   class Compiler;
 
   double eval(const Node& node, const double* values) const;
+  /// eval of the n-ary operators and piecewise.
+  double eval_many(const Node& node, const double* values) const;
 
   std::vector<VariableInfo> variables_;
   std::vector<double> defaults_;

@@ -78,7 +78,8 @@ void run_shot(const DavemlModel& model, const DavemlStaticShot& shot, Tally& tal
   std::vector<double> values = model.initial_values();
   for (const DavemlSignal& in : shot.inputs) {
     const std::size_t i = index_of(model, in);
-    CHECK_MESSAGE(model.variable(i).is_input, "line " << in.line << ": '" << in.name << "' is not an isInput variable");
+    CHECK_MESSAGE(model.variable(i).is_input,
+                  "line " << in.line << ": '" << in.name << "' is not an isInput variable");
     CHECK_MESSAGE(in.units == model.variable(i).units, "line " << in.line << ": units");
     values[i] = in.value;
   }
@@ -110,17 +111,19 @@ TEST_CASE("every checkData static shot of the NESC DAVE-ML files matches to its 
     INFO("file " << path.string());
     ++tally.files;
     if (path.filename() == "orbital_sphere_inertia.dml") {
-      CHECK_THROWS_WITH_AS(read_daveml_file(path.string()),
-                           doctest::Contains(":39: <variableDef>: initialValue: expected a finite number, got '(2/5)"),
-                           DavemlError);
+      CHECK_THROWS_WITH_AS(
+          read_daveml_file(path.string()),
+          doctest::Contains(":39: <variableDef>: initialValue: expected a finite number, got '(2/5)"),
+          DavemlError);
       continue;
     }
     const DavemlFile file = read_daveml_file(path.string());
     const DavemlModel model(file.description);
     for (const DavemlStaticShot& shot : file.check_shots) run_shot(model, shot, tally);
   }
-  MESSAGE("DAVE-ML checkData: " << tally.shots << " static shots in " << tally.files << " files, " << tally.outputs
-                                << " outputs and " << tally.internal_values << " internal values checked");
+  MESSAGE("DAVE-ML checkData: " << tally.shots << " static shots in " << tally.files << " files, "
+                                << tally.outputs << " outputs and " << tally.internal_values
+                                << " internal values checked");
   CHECK(tally.files == kExpectedFiles);
   CHECK(tally.shots == kExpectedShots);
 }

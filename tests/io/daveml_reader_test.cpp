@@ -78,16 +78,24 @@ std::string table_text(const std::string& extrapolate_x, const std::string& limi
     for (const double y : {0.0, 10.0}) data += std::to_string(bilinear(x, y)) + ", ";
   }
   return "  <variableDef name=\"xIn\" varID=\"x\" units=\"deg\"><isInput/></variableDef>\n"
-         "  <variableDef name=\"yIn\" varID=\"y\" units=\"ft_s\" initialValue=\"5\"><isInput/></variableDef>\n"
+         "  <variableDef name=\"yIn\" varID=\"y\" units=\"ft_s\" "
+         "initialValue=\"5\"><isInput/></variableDef>\n"
          "  <variableDef name=\"fOut\" varID=\"f\" units=\"nd\"><isOutput/></variableDef>\n"
          "  <breakpointDef bpID=\"X\" units=\"deg\"><bpVals>0, 1, 2</bpVals></breakpointDef>\n"
          "  <breakpointDef bpID=\"Y\" units=\"ft_s\"><bpVals>0 10</bpVals></breakpointDef>\n"
          "  <function name=\"f of x and y\">\n"
-         "    <independentVarRef varID=\"x\" extrapolate=\"" + extrapolate_x + "\"/>\n"
-         "    <independentVarRef varID=\"y\" " + limits_y + "/>\n"
+         "    <independentVarRef varID=\"x\" extrapolate=\"" +
+         extrapolate_x +
+         "\"/>\n"
+         "    <independentVarRef varID=\"y\" " +
+         limits_y +
+         "/>\n"
          "    <dependentVarRef varID=\"f\"/>\n"
-         "    <functionDefn><griddedTableDef><breakpointRefs><bpRef bpID=\"X\"/><bpRef bpID=\"Y\"/></breakpointRefs>\n"
-         "      <dataTable>" + data + "</dataTable></griddedTableDef></functionDefn>\n"
+         "    <functionDefn><griddedTableDef><breakpointRefs><bpRef bpID=\"X\"/><bpRef "
+         "bpID=\"Y\"/></breakpointRefs>\n"
+         "      <dataTable>" +
+         data +
+         "</dataTable></griddedTableDef></functionDefn>\n"
          "  </function>\n";
 }
 
@@ -147,26 +155,33 @@ std::string calc(const std::string& id, const std::string& math, const std::stri
 
 TEST_CASE("MathML: arithmetic, functions, relations, logic and piecewise give their analytic values") {
   const std::string x = "<ci>x</ci>", y = "<ci>y</ci>";
-  const auto ap = [](const std::string& op, const std::string& args) { return "<apply><" + op + "/>" + args + "</apply>"; };
-  const std::string pw =
-      "<piecewise><piece><apply><minus/>" + x + "</apply>" + ap("lt", x + "<cn>0</cn>") + "</piece>"
-      "<piece>" + ap("power", x + "<cn>2</cn>") + ap("and", ap("geq", x + "<cn>0</cn>") + ap("lt", x + "<cn>1</cn>")) +
-      "</piece><otherwise><cn>1</cn></otherwise></piecewise>";
+  const auto ap = [](const std::string& op, const std::string& args) {
+    return "<apply><" + op + "/>" + args + "</apply>";
+  };
+  const std::string pw = "<piecewise><piece><apply><minus/>" + x + "</apply>" + ap("lt", x + "<cn>0</cn>") +
+                         "</piece>"
+                         "<piece>" +
+                         ap("power", x + "<cn>2</cn>") +
+                         ap("and", ap("geq", x + "<cn>0</cn>") + ap("lt", x + "<cn>1</cn>")) +
+                         "</piece><otherwise><cn>1</cn></otherwise></piecewise>";
   // Defined before what they use: the order is the model's, not the file's.
   const std::string body =
       calc("sum", ap("plus", x + y + "<cn>+1.5</cn>")) + calc("neg", ap("minus", x)) +
-      calc("quot", ap("divide", x + y)) + calc("trig", ap("plus", ap("sin", x) + ap("cos", y) + ap("tan", x))) +
+      calc("quot", ap("divide", x + y)) +
+      calc("trig", ap("plus", ap("sin", x) + ap("cos", y) + ap("tan", x))) +
       calc("inv", ap("plus", ap("arcsin", "<cn>0.5</cn>") + ap("arccos", "<cn>0.5</cn>") + ap("arctan", y))) +
-      calc("at2", "<apply><csymbol definitionURL=\"http://daveml.org/function_spaces.html#atan2\" "
-                  "encoding=\"text\">atan2</csymbol>" + x + y + "</apply>") +
-      calc("ext", ap("min", x + y + "<cn>-7</cn>")) +
-      calc("big", ap("max", x + y)) +
-      calc("fn", ap("plus", ap("abs", ap("minus", y)) + ap("root", y) + ap("exp", x) + ap("ln", y) + ap("log", y))) +
+      calc("at2",
+           "<apply><csymbol definitionURL=\"http://daveml.org/function_spaces.html#atan2\" "
+           "encoding=\"text\">atan2</csymbol>" +
+               x + y + "</apply>") +
+      calc("ext", ap("min", x + y + "<cn>-7</cn>")) + calc("big", ap("max", x + y)) +
+      calc("fn", ap("plus",
+                    ap("abs", ap("minus", y)) + ap("root", y) + ap("exp", x) + ap("ln", y) + ap("log", y))) +
       calc("rounding", ap("plus", ap("floor", "<cn>-1.5</cn>") + ap("ceiling", "<cn>1.2</cn>"))) +
       calc("logic", ap("plus", ap("or", ap("eq", x + y) + ap("neq", x + y)) + ap("not", ap("gt", x + y)) +
                                    ap("xor", ap("leq", x + y) + "<true/>"))) +
-      calc("consts", ap("times", "<pi/><exponentiale/>")) +
-      calc("pw", "<apply>" + pw + "</apply>") + calc("pw_bare", pw) +
+      calc("consts", ap("times", "<pi/><exponentiale/>")) + calc("pw", "<apply>" + pw + "</apply>") +
+      calc("pw_bare", pw) +
       calc("limited", ap("times", "<cn>10</cn>" + y), " minValue=\"-1\" maxValue=\"5\"") +
       "  <variableDef varID=\"x\" units=\"nd\"><isInput/></variableDef>\n"
       "  <variableDef varID=\"y\" units=\"nd\"><isInput/></variableDef>\n";
@@ -238,8 +253,10 @@ TEST_CASE("each malformed file gives one line naming the file, the line and the 
   const std::vector<BadFile> cases = {
       {"wrong_points", wrong_point_count(), "<dataTable>",
        "<dataTable>: table 'of function f of x and y' has 5 values; expected 6 = X (3) x Y (2)"},
-      {"unknown_mathml", calc("s", "<apply>\n<sinh/><cn>1</cn></apply>"), "<sinh/>", "<sinh>: unknown MathML operator"},
-      {"unknown_leaf", calc("t", "<apply><plus/>\n<mi>x</mi><cn>1</cn></apply>"), "<mi>", "<mi>: unknown MathML element"},
+      {"unknown_mathml", calc("s", "<apply>\n<sinh/><cn>1</cn></apply>"), "<sinh/>",
+       "<sinh>: unknown MathML operator"},
+      {"unknown_leaf", calc("t", "<apply><plus/>\n<mi>x</mi><cn>1</cn></apply>"), "<mi>",
+       "<mi>: unknown MathML element"},
       {"qualifier", calc("u", "<apply><root/>\n<degree><cn>3</cn></degree><cn>8</cn></apply>"), "<degree>",
        "<degree>: unknown MathML element"},
       {"unknown_attribute", "  <variableDef varID=\"x\"\n units=\"nd\" colour=\"red\"/>\n", "colour",
@@ -269,7 +286,8 @@ TEST_CASE("each malformed file gives one line naming the file, the line and the 
 
 TEST_CASE("a file that does not exist is one line naming it") {
   const std::string path = (test::temp_dir() / "rlvsim_daveml_absent.dml").string();
-  CHECK_THROWS_WITH_AS(read_daveml_file(path), (path + ":0: <file>: cannot be read (no such file)").c_str(), DavemlError);
+  CHECK_THROWS_WITH_AS(read_daveml_file(path), (path + ":0: <file>: cannot be read (no such file)").c_str(),
+                       DavemlError);
 }
 
 }  // namespace
