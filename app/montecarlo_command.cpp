@@ -1,13 +1,10 @@
 #include "app/montecarlo_command.h"
 
 #include <sched.h>
-#include <signal.h>
 #include <unistd.h>
 
-#include <atomic>
-#include <chrono>
 #include <cstdio>
-#include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -16,29 +13,16 @@
 #include <fmt/format.h>
 
 #include "app/campaign_mpi.h"
-#include "io/campaign_report.h"
+#include "app/interrupt.h"
 #include "io/config_reader.h"
 #include "sim/campaign/campaign.h"
 #include "sim/campaign/campaign_driver.h"
+#include "sim/campaign/campaign_request.h"
 #include "rlvsim/default_config.h"
-#include "sim/run/job.h"
 
 namespace rlvsim::app {
 
 namespace {
-
-std::atomic<int> g_campaign_interrupt{0};
-extern "C" void on_campaign_interrupt(int signal_number) { g_campaign_interrupt.store(signal_number); }
-
-/// Ctrl-C (or SIGTERM) stops the campaign cleanly; a second one kills at once.
-void install_campaign_interrupt_handlers() {
-  struct sigaction action {};
-  action.sa_handler = on_campaign_interrupt;
-  sigemptyset(&action.sa_mask);
-  action.sa_flags = SA_RESETHAND;
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-}
 
 /// The cores this process may run on (its affinity mask): mpirun binds each
 /// rank, e.g. OpenMPI to one core when it starts 2 ranks or fewer.
@@ -47,10 +31,6 @@ int usable_cores() {
   CPU_ZERO(&set);
   if (sched_getaffinity(0, sizeof set, &set) != 0) return static_cast<int>(std::thread::hardware_concurrency());
   return CPU_COUNT(&set);
-}
-
-std::string folder_of(const std::string& file) {
-  return std::filesystem::absolute(std::filesystem::path(file)).parent_path().string();
 }
 
 std::string format_duration(double s) {
@@ -86,109 +66,60 @@ CLI::App* add_montecarlo_command(CLI::App& app, MonteCarloOptions& o) {
   return sub;
 }
 
-int run_montecarlo_command(const MonteCarloOptions& o) {
-  // MPI only under an MPI launcher (app/campaign_mpi.h); every rank reads the config itself.
-  std::unique_ptr<MpiCampaignTransport> mpi;
-  if (launched_by_mpi_launcher()) {
-    try {
-      mpi = std::make_unique<MpiCampaignTransport>();
-    } catch (const std::exception& e) {
-      std::cerr << e.what() << '\n';
-      return 2;
-    }
-  }
-  const bool root = mpi == nullptr || mpi->rank() == 0;
-  Campaign campaign;
-  nlohmann::json limits = nullptr;
-  std::string spec_source, limits_source;
-  int setup_code = 0;
-  std::string setup_error;
+namespace {
+
+/// The campaign asked for, and what to tell the user about it; exit code 0, 1 or 2 as in the file comment.
+struct Setup {
+  ResolvedCampaign resolved;
+  int code = 0;
+  std::string error;
+};
+
+/// Every rank resolves the campaign itself; rank 0 also checks that the file can be created.
+Setup resolve_setup(const MonteCarloOptions& o, bool root, MpiCampaignTransport* mpi) {
+  Setup s;
   try {
-    nlohmann::json config;
-    std::string base;
-    if (o.config.empty()) {
-      config = default_job_config();
-      base = default_job_data_directory();
-    } else {
-      config = read_json_file(o.config);
-      base = folder_of(o.config);
-    }
-    nlohmann::json spec_file;
-    if (!o.dispersion.empty()) {
-      spec_file = read_json_file(o.dispersion);
-      spec_source = o.dispersion;
-    } else if (config.is_object() && config.contains("dispersion")) {
-      spec_file = config;
-      spec_source = o.config;
-    } else if (o.config.empty()) {
-      spec_source = base + "/dispersion.json";
-      spec_file = read_json_file(spec_source);
-    } else {
-      throw ConfigError("/dispersion", "no dispersion spec: give --dispersion FILE or a \"dispersion\" section in " +
-                                           o.config);
-    }
-    if (!spec_file.is_object() || !spec_file.contains("dispersion")) {
-      throw ConfigError("/dispersion", "missing required key in " + spec_source);
-    }
-    DispersionSpec spec;
-    try {
-      spec = parse_dispersion(ConfigNode(spec_file.at("dispersion"), "/dispersion"));
-    } catch (const ConfigError& e) {
-      throw ConfigError(e.path() + " (" + spec_source + ")", e.message());
-    }
-    // Limits: --limits FILE, the spec file's "limits", or the default mission's file.
-    nlohmann::json limits_file;
-    if (!o.limits.empty()) {
-      limits_file = read_json_file(o.limits);
-      limits_source = o.limits;
-      if (!limits_file.is_object() || !limits_file.contains("limits")) {
-        throw ConfigError("/limits", "missing required key in " + o.limits);
-      }
-    } else if (spec_file.contains("limits")) {
-      limits_file = spec_file;
-      limits_source = spec_source;
-    } else if (o.config.empty() && std::filesystem::exists(base + "/campaign_limits.json")) {
-      limits_source = base + "/campaign_limits.json";
-      limits_file = read_json_file(limits_source);
-    }
-    if (config.is_object()) config.erase("limits");
-    JobOverrides overrides;
-    if (!o.dynamics.empty()) overrides.dynamics = o.dynamics;
-    config = apply_overrides(std::move(config), overrides);
-    campaign = make_campaign(std::move(config), base, std::move(spec));
-    if (limits_file.is_object() && limits_file.contains("limits")) {
-      std::vector<std::string> names;
-      for (const auto& out : campaign.outputs) names.push_back(out.name);
-      try {
-        parse_campaign_limits(limits_file.at("limits"), "/limits", names);
-      } catch (const ConfigError& e) {
-        throw ConfigError(e.path() + " (" + limits_source + ")", e.message());
-      }
-      limits = limits_file.at("limits");
-    }
+    s.resolved = resolve_campaign({o.config, o.dispersion, o.limits, o.dynamics});
   } catch (const ConfigError& e) {
-    setup_error = e.what();
-    setup_code = 2;
+    s.error = e.what();
+    s.code = 2;
   } catch (const std::exception& e) {
-    setup_error = std::string("config error: ") + e.what();
-    setup_code = 2;
+    s.error = std::string("config error: ") + e.what();
+    s.code = 2;
   }
-  if (setup_code == 0 && root && !o.resume) {
+  if (s.code == 0 && root && !o.resume) {
     // Fail before the campaign spends its time if the file cannot be created.
     std::ofstream probe(o.output, std::ios::app);
     if (!probe) {
-      setup_error = "output error: cannot create '" + o.output + "'";
-      setup_code = 1;
+      s.error = "output error: cannot create '" + o.output + "'";
+      s.code = 1;
     }
   }
-  if (mpi != nullptr && !mpi->all_agree(setup_code == 0) && setup_code == 0) {
-    setup_code = 2;  // another rank could not read the config: it said why
+  if (mpi != nullptr && !mpi->all_agree(s.code == 0) && s.code == 0) {
+    s.code = 2;  // another rank could not read the config: it said why
   }
-  if (setup_code != 0) {
-    if (!setup_error.empty()) std::cerr << (mpi ? fmt::format("rank {}: ", mpi->rank()) : "") << setup_error << '\n';
-    return setup_code;
-  }
+  return s;
+}
 
+/// The progress line on stderr: rewritten in place on a terminal, a line every tenth of the campaign in a log.
+std::function<void(const CampaignProgress&)> progress_printer(bool terminal) {
+  auto next_report = std::make_shared<std::size_t>(0);
+  return [terminal, next_report](const CampaignProgress& p) {
+    const double left = p.done > 0 ? p.elapsed_s / static_cast<double>(p.done) * static_cast<double>(p.total - p.done)
+                                   : -1.0;
+    const std::string line = fmt::format("  runs {}/{}, {} failed, {:.2f} runs/s, {} left", p.done, p.total, p.failed,
+                                         p.done / std::max(p.elapsed_s, 1e-9), format_duration(left));
+    if (terminal) {
+      std::fprintf(stderr, "\r%-72s", line.c_str());
+      std::fflush(stderr);
+    } else if (p.done >= *next_report || p.done == p.total) {
+      std::fprintf(stderr, "%s\n", line.c_str());
+      *next_report = p.done + std::max<std::size_t>(1, p.total / 10);
+    }
+  };
+}
+
+CampaignJob make_job(const MonteCarloOptions& o, const nlohmann::json& limits, const MpiCampaignTransport* mpi) {
   CampaignJob job;
   job.output = o.output;
   job.resume = o.resume;
@@ -202,44 +133,26 @@ int run_montecarlo_command(const MonteCarloOptions& o) {
     const int share = static_cast<int>(std::thread::hardware_concurrency()) / std::max(1, mpi->local_size());
     job.threads = std::max(1, std::min(share, usable_cores()));
   }
-  job.interrupt_signal = &g_campaign_interrupt;
-  install_campaign_interrupt_handlers();
-  const bool terminal = isatty(STDERR_FILENO) != 0;
-  std::size_t next_report = 0;
-  job.progress = [&](const CampaignProgress& p) {
-    const double left = p.done > 0 ? p.elapsed_s / static_cast<double>(p.done) * static_cast<double>(p.total - p.done)
-                                   : -1.0;
-    const std::string line = fmt::format("  runs {}/{}, {} failed, {:.2f} runs/s, {} left", p.done, p.total, p.failed,
-                                         p.done / std::max(p.elapsed_s, 1e-9), format_duration(left));
-    if (terminal) {
-      std::fprintf(stderr, "\r%-72s", line.c_str());
-      std::fflush(stderr);
-    } else if (p.done >= next_report || p.done == p.total) {
-      // Logs get a line every tenth of the campaign.
-      std::fprintf(stderr, "%s\n", line.c_str());
-      next_report = p.done + std::max<std::size_t>(1, p.total / 10);
-    }
-  };
+  return job;
+}
+
+void print_plan(const MonteCarloOptions& o, const ResolvedCampaign& r, const MpiCampaignTransport* mpi) {
+  const Campaign& campaign = r.campaign;
   const std::size_t total = static_cast<std::size_t>(o.runs > 0 ? o.runs : campaign.spec.runs);
-  if (root) {
-    std::cout << fmt::format("campaign: {} runs of {} ({} dispersed parameters from {}, base seed {}){}{}\n", total,
-                             o.config.empty() ? std::string(kDefaultConfigName) : o.config,
-                             campaign.spec.parameters.size(), spec_source, campaign.spec.base_seed,
-                             mpi ? fmt::format(", {} MPI ranks", mpi->size()) : std::string(),
-                             o.resume ? ", resuming " + o.output : std::string());
-    if (!limits_source.empty()) std::cout << "limits: " << limits_source << '\n';
-    std::cout.flush();
-  }
-  const CampaignJobResult r = run_campaign_job(campaign, job, mpi.get());
-  if (!root) return r.exit_code;
-  if (terminal) std::fprintf(stderr, "\n");
-  if (r.exit_code == 2 || (r.exit_code == 1 && r.rows.empty())) {
-    std::cerr << r.error << '\n';
-    return r.exit_code;
-  }
+  std::cout << fmt::format("campaign: {} runs of {} ({} dispersed parameters from {}, base seed {}){}{}\n", total,
+                           o.config.empty() ? std::string(kDefaultConfigName) : o.config,
+                           campaign.spec.parameters.size(), r.spec_source, campaign.spec.base_seed,
+                           mpi ? fmt::format(", {} MPI ranks", mpi->size()) : std::string(),
+                           o.resume ? ", resuming " + o.output : std::string());
+  if (!r.limits_source.empty()) std::cout << "limits: " << r.limits_source << '\n';
+  std::cout.flush();
+}
+
+/// Rank 0 after the job: failures, warnings, the counts, who did what, and where the file is.
+void print_result(const MonteCarloOptions& o, const CampaignJobResult& r) {
   std::size_t shown = 0;
   for (const CampaignRow& row : r.rows) {
-    if (row.status == "failed" && shown < 5) {
+    if (row.status == CampaignRunStatus::kFailed && shown < 5) {
       std::cerr << "run " << row.index << " failed: " << row.error << '\n';
       ++shown;
     }
@@ -265,6 +178,40 @@ int run_montecarlo_command(const MonteCarloOptions& o) {
     std::cout << "kept trajectories: " << list << '\n';
   }
   std::cout << "output: " << o.output << (r.interrupted ? " (resume with --resume)" : "") << '\n';
+}
+
+}  // namespace
+
+int run_montecarlo_command(const MonteCarloOptions& o) {
+  // MPI only under an MPI launcher (app/campaign_mpi.h); every rank reads the config itself.
+  std::unique_ptr<MpiCampaignTransport> mpi;
+  if (launched_by_mpi_launcher()) {
+    try {
+      mpi = std::make_unique<MpiCampaignTransport>();
+    } catch (const std::exception& e) {
+      std::cerr << e.what() << '\n';
+      return 2;
+    }
+  }
+  const bool root = mpi == nullptr || mpi->rank() == 0;
+  const Setup setup = resolve_setup(o, root, mpi.get());
+  if (setup.code != 0) {
+    if (!setup.error.empty()) std::cerr << (mpi ? fmt::format("rank {}: ", mpi->rank()) : "") << setup.error << '\n';
+    return setup.code;
+  }
+  CampaignJob job = make_job(o, setup.resolved.limits, mpi.get());
+  job.interrupt_signal = &install_interrupt_handlers();
+  const bool terminal = isatty(STDERR_FILENO) != 0;
+  job.progress = progress_printer(terminal);
+  if (root) print_plan(o, setup.resolved, mpi.get());
+  const CampaignJobResult r = run_campaign_job(setup.resolved.campaign, job, mpi.get());
+  if (!root) return r.exit_code;
+  if (terminal) std::fprintf(stderr, "\n");
+  if (r.exit_code == 2 || (r.exit_code == 1 && r.rows.empty())) {
+    std::cerr << r.error << '\n';
+    return r.exit_code;
+  }
+  print_result(o, r);
   return r.exit_code;
 }
 

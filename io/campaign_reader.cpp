@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "io/campaign_h5.h"
+
 namespace rlvsim {
 
 namespace campaign_h5 {
@@ -70,6 +72,13 @@ std::optional<double> read_number_attribute(hid_t object, const std::string& key
   } else if (H5Aread(a.get(), H5T_NATIVE_DOUBLE, &value) < 0) {
     fail(file, "read attribute " + key);
   }
+  return value;
+}
+
+std::optional<std::uint64_t> read_uint64_attribute(hid_t object, const std::string& key) {
+  AttributeHandle a(H5Aopen(object, key.c_str(), H5P_DEFAULT));
+  std::uint64_t value = 0;
+  if (!a.valid() || H5Aread(a.get(), H5T_NATIVE_UINT64, &value) < 0) return std::nullopt;
   return value;
 }
 
@@ -160,64 +169,72 @@ bool is_campaign_file(const std::string& path) {
   }
 }
 
-CampaignReader::CampaignReader(const std::string& path) : path_(path) {
+CampaignReader::CampaignReader(CampaignReader&&) noexcept = default;
+CampaignReader& CampaignReader::operator=(CampaignReader&&) noexcept = default;
+CampaignReader::~CampaignReader() = default;
+
+CampaignReader::CampaignReader(const std::string& path) : path_(path), file_(std::make_unique<File>()) {
   silence_hdf5_error_printing();
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw std::runtime_error("campaign file '" + path + "': no such file");
   if (H5Fis_hdf5(path.c_str()) <= 0) throw std::runtime_error("campaign file '" + path + "': not an HDF5 file");
-  file_ = FileHandle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
-  if (!file_.valid()) {
+  file_->handle = FileHandle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!file_->handle.valid()) {
     const std::string reason = hdf5_error_reason();
     throw std::runtime_error("campaign file '" + path + "': cannot open" + (reason.empty() ? "" : ": " + reason) +
                              hdf5_lock_hint(reason));
   }
-  const auto format = campaign_h5::read_string_attribute(file_.get(), "rlvsim_file_format", path);
+  const auto format = campaign_h5::read_string_attribute(file_->get(), "rlvsim_file_format", path);
   if (!format || *format != kCampaignFormatValue) {
     throw std::runtime_error("'" + path + "' is not an rlvsim campaign file (rlvsim_file_format is " +
                              (format ? "'" + *format + "'" : std::string("absent")) + ", not '" +
                              kCampaignFormatValue + "')");
   }
-  runs_ = campaign_h5::read_uint64(file_.get(), "/runs/index", path).size();
+  runs_ = campaign_h5::read_uint64(file_->get(), "/runs/index", path).size();
 }
 
 std::optional<std::string> CampaignReader::attribute_string(const std::string& key) const {
-  return campaign_h5::read_string_attribute(file_.get(), key, path_);
+  return campaign_h5::read_string_attribute(file_->get(), key, path_);
 }
 
 std::optional<double> CampaignReader::attribute_double(const std::string& key) const {
-  return campaign_h5::read_number_attribute(file_.get(), key, path_);
+  return campaign_h5::read_number_attribute(file_->get(), key, path_);
+}
+
+std::optional<std::uint64_t> CampaignReader::attribute_uint64(const std::string& key) const {
+  return campaign_h5::read_uint64_attribute(file_->get(), key);
 }
 
 std::vector<std::string> CampaignReader::run_datasets() const {
-  GroupHandle g(H5Gopen2(file_.get(), "/runs", H5P_DEFAULT));
+  GroupHandle g(H5Gopen2(file_->get(), "/runs", H5P_DEFAULT));
   return campaign_h5::child_names(g.get());
 }
 
 std::vector<double> CampaignReader::doubles(const std::string& name) const {
-  return campaign_h5::read_doubles(file_.get(), "/runs/" + name, path_);
+  return campaign_h5::read_doubles(file_->get(), "/runs/" + name, path_);
 }
 
 std::vector<std::string> CampaignReader::strings(const std::string& name) const {
-  return campaign_h5::read_strings(file_.get(), "/runs/" + name, path_);
+  return campaign_h5::read_strings(file_->get(), "/runs/" + name, path_);
 }
 
 std::string CampaignReader::dataset_attribute(const std::string& name, const std::string& key) const {
-  DatasetHandle d(H5Dopen2(file_.get(), ("/runs/" + name).c_str(), H5P_DEFAULT));
+  DatasetHandle d(H5Dopen2(file_->get(), ("/runs/" + name).c_str(), H5P_DEFAULT));
   if (!d.valid()) throw std::runtime_error("campaign file '" + path_ + "': no dataset /runs/" + name);
   return campaign_h5::read_string_attribute(d.get(), key, path_).value_or("");
 }
 
 std::vector<std::string> CampaignReader::dataset_attribute_strings(const std::string& name,
                                                                    const std::string& key) const {
-  DatasetHandle d(H5Dopen2(file_.get(), ("/runs/" + name).c_str(), H5P_DEFAULT));
+  DatasetHandle d(H5Dopen2(file_->get(), ("/runs/" + name).c_str(), H5P_DEFAULT));
   if (!d.valid()) throw std::runtime_error("campaign file '" + path_ + "': no dataset /runs/" + name);
   if (H5Aexists(d.get(), key.c_str()) <= 0) return {};
   return campaign_h5::read_string_array_attribute(d.get(), key, path_);
 }
 
 std::vector<std::string> CampaignReader::trajectories() const {
-  if (H5Lexists(file_.get(), "/trajectories", H5P_DEFAULT) <= 0) return {};
-  GroupHandle g(H5Gopen2(file_.get(), "/trajectories", H5P_DEFAULT));
+  if (H5Lexists(file_->get(), "/trajectories", H5P_DEFAULT) <= 0) return {};
+  GroupHandle g(H5Gopen2(file_->get(), "/trajectories", H5P_DEFAULT));
   return campaign_h5::child_names(g.get());
 }
 

@@ -3,19 +3,18 @@
 // "rlvsim campaign v1"; layout in sim/campaign/campaign_file.h): its root attributes,
 // the per-run datasets under /runs and the names of the kept trajectories
 // under /trajectories. Used by `rlvsim report` (io/campaign_report.h) and by
-// --resume (sim/campaign/campaign_file.h), which reads through the hid_t helpers below
-// on its own read-write handle.
+// --resume (sim/campaign/campaign_file.h). The HDF5 handle stays in the source
+// file, so includers do not see HDF5.
 //
 // Errors: a missing file, a file that is not HDF5 or not a campaign file
 // throws std::runtime_error naming the path; a missing dataset or attribute
 // names it. HDF5's own error printing is silenced (io/hdf5_handles.h).
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "io/hdf5_handles.h"
 
 namespace rlvsim {
 
@@ -29,12 +28,17 @@ class CampaignReader {
  public:
   /// Opens path read-only; throws std::runtime_error if it is not a campaign file.
   explicit CampaignReader(const std::string& path);
+  CampaignReader(CampaignReader&&) noexcept;
+  CampaignReader& operator=(CampaignReader&&) noexcept;
+  ~CampaignReader();
 
   std::size_t runs() const { return runs_; }
   /// A string root attribute, or nullopt.
   std::optional<std::string> attribute_string(const std::string& key) const;
   /// A numeric root attribute as a double, or nullopt.
   std::optional<double> attribute_double(const std::string& key) const;
+  /// An unsigned 64-bit root attribute (base_seed) exactly, or nullopt.
+  std::optional<std::uint64_t> attribute_uint64(const std::string& key) const;
   /// Dataset names under /runs, in creation order.
   std::vector<std::string> run_datasets() const;
   /// /runs/<name> as doubles (N values; N x columns for /runs/inputs).
@@ -49,25 +53,13 @@ class CampaignReader {
   std::vector<std::string> trajectories() const;
 
   const std::string& path() const { return path_; }
-  hid_t file() const { return file_.get(); }
 
  private:
+  friend void extract_kept_trajectory(const std::string&, const std::string&, const std::string&);
+  struct File;  // the HDF5 file handle (io/campaign_h5.h)
   std::string path_;
-  FileHandle file_;
+  std::unique_ptr<File> file_;
   std::size_t runs_ = 0;
 };
-
-namespace campaign_h5 {
-// Helpers on an open file (or group) identifier; each throws
-// std::runtime_error naming `file` and the object on failure.
-std::optional<std::string> read_string_attribute(hid_t object, const std::string& key, const std::string& file);
-std::optional<double> read_number_attribute(hid_t object, const std::string& key, const std::string& file);
-std::vector<double> read_doubles(hid_t location, const std::string& name, const std::string& file);
-std::vector<std::uint64_t> read_uint64(hid_t location, const std::string& name, const std::string& file);
-std::vector<std::string> read_strings(hid_t location, const std::string& name, const std::string& file);
-std::vector<std::string> read_string_array_attribute(hid_t object, const std::string& key, const std::string& file);
-/// Link names of a group in creation order (name order if untracked).
-std::vector<std::string> child_names(hid_t group);
-}  // namespace campaign_h5
 
 }  // namespace rlvsim

@@ -118,6 +118,56 @@ FootprintEllipse footprint(const std::string& name, const std::vector<double>& l
   return f;
 }
 
+/// Every dispersed parameter's samples, over all the runs.
+std::vector<CampaignInputStatistics> read_inputs(const CampaignReader& r, std::size_t runs) {
+  std::vector<CampaignInputStatistics> out;
+  const std::vector<std::string> paths = r.dataset_attribute_strings("inputs", "paths");
+  const std::vector<std::string> distributions = r.dataset_attribute_strings("inputs", "distributions");
+  const std::vector<std::string> modes = r.dataset_attribute_strings("inputs", "modes");
+  const std::vector<double> inputs = r.doubles("inputs");
+  const std::size_t p = paths.size();
+  for (std::size_t i = 0; i < p; ++i) {
+    std::vector<double> column(runs);
+    for (std::size_t k = 0; k < runs; ++k) column[k] = inputs[k * p + i];
+    out.push_back({paths[i], i < distributions.size() ? distributions[i] : "", i < modes.size() ? modes[i] : "",
+                   describe_sample(column)});
+  }
+  return out;
+}
+
+/// The file's limits checked on the complete runs' outputs (`column`: an output's values, nullopt if none).
+template <typename Column>
+std::vector<LimitBreach> check_limits(const CampaignReader& r, const Column& column) {
+  const std::string& h5_path = r.path();
+  std::vector<LimitBreach> breaches;
+  // Limits.
+  std::vector<CampaignLimit> limits;
+  if (const auto text = r.attribute_string("limits")) {
+    try {
+      limits = parse_campaign_limits(nlohmann::json::parse(*text), "/limits");
+    } catch (const std::exception& e) {
+      throw std::runtime_error("campaign file '" + h5_path + "': its limits attribute is not valid: " + e.what());
+    }
+  }
+  for (const CampaignLimit& limit : limits) {
+    LimitBreach b;
+    b.limit = limit;
+    const auto values = column(limit.output);
+    if (!values) {
+      throw std::runtime_error("campaign file '" + h5_path + "': limit on '" + limit.output +
+                               "', which is not an output of the file");
+    }
+    for (std::size_t k = 0; k < values->size(); ++k) {
+      const double v = (*values)[k];
+      if (!std::isfinite(v)) continue;
+      ++b.checked;
+      if ((limit.max && v > *limit.max) || (limit.min && v < *limit.min)) b.runs.emplace_back(k, v);
+    }
+    breaches.push_back(b);
+  }
+  return breaches;
+}
+
 }  // namespace
 
 CampaignReport build_campaign_report(const std::string& h5_path) {
@@ -132,11 +182,7 @@ CampaignReport build_campaign_report(const std::string& h5_path) {
   rep.sessions = static_cast<long>(r.attribute_double("sessions").value_or(0.0));
   rep.ranks = static_cast<long>(r.attribute_double("ranks").value_or(0.0));
   rep.threads = static_cast<long>(r.attribute_double("threads").value_or(0.0));
-  {
-    AttributeHandle a(H5Aopen(r.file(), "base_seed", H5P_DEFAULT));
-    std::uint64_t seed = 0;
-    if (a.valid() && H5Aread(a.get(), H5T_NATIVE_UINT64, &seed) >= 0) rep.base_seed = seed;
-  }
+  if (const auto seed = r.attribute_uint64("base_seed")) rep.base_seed = *seed;
   rep.trajectories = r.trajectories();
   const std::vector<std::string> status = r.strings("status");
   const std::vector<std::string> error = r.strings("error");
@@ -159,20 +205,7 @@ CampaignReport build_campaign_report(const std::string& h5_path) {
     return v;
   };
 
-  // Inputs.
-  {
-    const std::vector<std::string> paths = r.dataset_attribute_strings("inputs", "paths");
-    const std::vector<std::string> distributions = r.dataset_attribute_strings("inputs", "distributions");
-    const std::vector<std::string> modes = r.dataset_attribute_strings("inputs", "modes");
-    const std::vector<double> inputs = r.doubles("inputs");
-    const std::size_t p = paths.size();
-    for (std::size_t i = 0; i < p; ++i) {
-      std::vector<double> column(rep.runs);
-      for (std::size_t k = 0; k < rep.runs; ++k) column[k] = inputs[k * p + i];
-      rep.inputs.push_back({paths[i], i < distributions.size() ? distributions[i] : "",
-                            i < modes.size() ? modes[i] : "", describe_sample(column)});
-    }
-  }
+  rep.inputs = read_inputs(r, rep.runs);
 
   // Outputs: every float dataset under /runs but the bookkeeping ones.
   const std::set<std::string> skip = {"index", "seed", "inputs", "status", "error", "wall_time_s"};
@@ -197,31 +230,7 @@ CampaignReport build_campaign_report(const std::string& h5_path) {
     rep.footprints.push_back(footprint("booster impact", *lat, *lon, nullptr, nullptr));
   }
 
-  // Limits.
-  std::vector<CampaignLimit> limits;
-  if (const auto text = r.attribute_string("limits")) {
-    try {
-      limits = parse_campaign_limits(nlohmann::json::parse(*text), "/limits");
-    } catch (const std::exception& e) {
-      throw std::runtime_error("campaign file '" + h5_path + "': its limits attribute is not valid: " + e.what());
-    }
-  }
-  for (const CampaignLimit& limit : limits) {
-    LimitBreach b;
-    b.limit = limit;
-    const auto values = column(limit.output);
-    if (!values) {
-      throw std::runtime_error("campaign file '" + h5_path + "': limit on '" + limit.output +
-                               "', which is not an output of the file");
-    }
-    for (std::size_t k = 0; k < values->size(); ++k) {
-      const double v = (*values)[k];
-      if (!std::isfinite(v)) continue;
-      ++b.checked;
-      if ((limit.max && v > *limit.max) || (limit.min && v < *limit.min)) b.runs.emplace_back(k, v);
-    }
-    rep.limits.push_back(b);
-  }
+  rep.limits = check_limits(r, column);
   return rep;
 }
 

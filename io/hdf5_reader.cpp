@@ -123,7 +123,16 @@ bool read_double_rows(hid_t dataset, std::size_t first_row, std::size_t row_coun
 
 }  // namespace
 
-TrajectoryReader::TrajectoryReader(const std::string& path) : path_(path) {
+struct TrajectoryReader::File {
+  FileHandle handle;
+  hid_t get() const { return handle.get(); }
+};
+
+TrajectoryReader::TrajectoryReader(TrajectoryReader&&) noexcept = default;
+TrajectoryReader& TrajectoryReader::operator=(TrajectoryReader&&) noexcept = default;
+TrajectoryReader::~TrajectoryReader() = default;
+
+TrajectoryReader::TrajectoryReader(const std::string& path) : path_(path), file_(std::make_unique<File>()) {
   const std::string cannot_open = "cannot open trajectory file '" + path_ + "': ";
   std::error_code error;
   const auto status = std::filesystem::status(path_, error);
@@ -135,14 +144,14 @@ TrajectoryReader::TrajectoryReader(const std::string& path) : path_(path) {
   if (is_hdf5 == 0) throw std::runtime_error(cannot_open + "not an HDF5 file, so not an rlvsim trajectory file");
   if (is_hdf5 < 0) fail("check the HDF5 signature of", "/");
 
-  file_ = FileHandle(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
-  if (!file_.valid()) {
+  file_->handle = FileHandle(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!file_->handle.valid()) {
     const std::string reason = hdf5_error_reason();
     throw std::runtime_error(cannot_open + (reason.empty() ? "HDF5 cannot open it" : reason) + hdf5_lock_hint(reason));
   }
 
   std::vector<std::string> format;
-  switch (read_string_attribute(file_.get(), TrajectoryWriter::kFormatAttribute, format)) {
+  switch (read_string_attribute(file_->get(), TrajectoryWriter::kFormatAttribute, format)) {
     case AttributeStatus::kFailed: fail(std::string("read attribute '") + TrajectoryWriter::kFormatAttribute + "' of", "/");
     case AttributeStatus::kAbsent:
     case AttributeStatus::kWrongType:
@@ -154,11 +163,11 @@ TrajectoryReader::TrajectoryReader(const std::string& path) : path_(path) {
     throw std::runtime_error(cannot_open + "file format '" + (format.empty() ? "" : format[0]) +
                              "' is not the one this program reads ('" + TrajectoryWriter::kFormatValue + "')");
   }
-  const htri_t has_trajectory = H5Lexists(file_.get(), "trajectory", H5P_DEFAULT);
+  const htri_t has_trajectory = H5Lexists(file_->get(), "trajectory", H5P_DEFAULT);
   if (has_trajectory < 0) fail("look for group", "/trajectory");
   if (has_trajectory == 0) throw std::runtime_error(cannot_open + "it has no /trajectory group");
 
-  GroupHandle group(H5Gopen2(file_.get(), "trajectory", H5P_DEFAULT));
+  GroupHandle group(H5Gopen2(file_->get(), "trajectory", H5P_DEFAULT));
   if (!group.valid()) fail("open group", "/trajectory");
   H5G_info_t info{};
   if (H5Gget_info(group.get(), &info) < 0) fail("list group", "/trajectory");
@@ -211,7 +220,7 @@ std::string TrajectoryReader::units(const std::string& name) const {
   signal(name);
   silence_hdf5_error_printing();
   const std::string object = "/trajectory/" + name;
-  DatasetHandle dataset(H5Dopen2(file_.get(), object.c_str(), H5P_DEFAULT));
+  DatasetHandle dataset(H5Dopen2(file_->get(), object.c_str(), H5P_DEFAULT));
   if (!dataset.valid()) fail("open dataset", object);
   std::vector<std::string> value;
   const AttributeStatus status = read_string_attribute(dataset.get(), "units", value);
@@ -223,7 +232,7 @@ std::string TrajectoryReader::description(const std::string& name) const {
   signal(name);
   silence_hdf5_error_printing();
   const std::string object = "/trajectory/" + name;
-  DatasetHandle dataset(H5Dopen2(file_.get(), object.c_str(), H5P_DEFAULT));
+  DatasetHandle dataset(H5Dopen2(file_->get(), object.c_str(), H5P_DEFAULT));
   if (!dataset.valid()) fail("open dataset", object);
   std::vector<std::string> value;
   const AttributeStatus status = read_string_attribute(dataset.get(), "description", value);
@@ -247,7 +256,7 @@ std::vector<double> TrajectoryReader::read_rows(const std::string& name, std::si
   }
   silence_hdf5_error_printing();
   const std::string object = "/trajectory/" + name;
-  DatasetHandle dataset(H5Dopen2(file_.get(), object.c_str(), H5P_DEFAULT));
+  DatasetHandle dataset(H5Dopen2(file_->get(), object.c_str(), H5P_DEFAULT));
   if (!dataset.valid()) fail("open dataset", object);
   std::vector<double> values;
   if (!read_double_rows(dataset.get(), first_row, row_count, s.columns, values)) fail("read dataset", object);
@@ -257,7 +266,7 @@ std::vector<double> TrajectoryReader::read_rows(const std::string& name, std::si
 std::optional<std::string> TrajectoryReader::root_attribute_string(const std::string& key) const {
   silence_hdf5_error_printing();
   std::vector<std::string> value;
-  switch (read_string_attribute(file_.get(), key, value)) {
+  switch (read_string_attribute(file_->get(), key, value)) {
     case AttributeStatus::kAbsent: return std::nullopt;
     case AttributeStatus::kWrongType:
       throw std::invalid_argument("trajectory file '" + path_ + "': root attribute '" + key + "' is not a string");
@@ -273,7 +282,7 @@ std::optional<std::string> TrajectoryReader::root_attribute_string(const std::st
 std::optional<double> TrajectoryReader::root_attribute_double(const std::string& key) const {
   silence_hdf5_error_printing();
   double value = 0.0;
-  switch (read_numeric_attribute(file_.get(), key, H5T_NATIVE_DOUBLE, false, &value)) {
+  switch (read_numeric_attribute(file_->get(), key, H5T_NATIVE_DOUBLE, false, &value)) {
     case AttributeStatus::kAbsent: return std::nullopt;
     case AttributeStatus::kWrongType:
       throw std::invalid_argument("trajectory file '" + path_ + "': root attribute '" + key + "' is not one number");
@@ -286,7 +295,7 @@ std::optional<double> TrajectoryReader::root_attribute_double(const std::string&
 std::optional<long> TrajectoryReader::root_attribute_long(const std::string& key) const {
   silence_hdf5_error_printing();
   long value = 0;
-  switch (read_numeric_attribute(file_.get(), key, H5T_NATIVE_LONG, true, &value)) {
+  switch (read_numeric_attribute(file_->get(), key, H5T_NATIVE_LONG, true, &value)) {
     case AttributeStatus::kAbsent: return std::nullopt;
     case AttributeStatus::kWrongType:
       throw std::invalid_argument("trajectory file '" + path_ + "': root attribute '" + key + "' is not one integer");
@@ -298,10 +307,10 @@ std::optional<long> TrajectoryReader::root_attribute_long(const std::string& key
 
 std::vector<std::string> TrajectoryReader::event_state_names() const {
   silence_hdf5_error_printing();
-  const bool exists = H5Lexists(file_.get(), "events", H5P_DEFAULT) > 0 &&
-                      H5Lexists(file_.get(), "events/state", H5P_DEFAULT) > 0;
+  const bool exists = H5Lexists(file_->get(), "events", H5P_DEFAULT) > 0 &&
+                      H5Lexists(file_->get(), "events/state", H5P_DEFAULT) > 0;
   if (!exists) return {};
-  DatasetHandle dataset(H5Dopen2(file_.get(), "events/state", H5P_DEFAULT));
+  DatasetHandle dataset(H5Dopen2(file_->get(), "events/state", H5P_DEFAULT));
   if (!dataset.valid()) fail("open dataset", "/events/state");
   std::vector<std::string> names;
   const AttributeStatus status = read_string_attribute(dataset.get(), "state_names", names);
@@ -313,10 +322,10 @@ std::vector<std::string> TrajectoryReader::event_state_names() const {
 
 std::vector<std::string> TrajectoryReader::event_state_units() const {
   silence_hdf5_error_printing();
-  const bool exists = H5Lexists(file_.get(), "events", H5P_DEFAULT) > 0 &&
-                      H5Lexists(file_.get(), "events/state", H5P_DEFAULT) > 0;
+  const bool exists = H5Lexists(file_->get(), "events", H5P_DEFAULT) > 0 &&
+                      H5Lexists(file_->get(), "events/state", H5P_DEFAULT) > 0;
   if (!exists) return {};
-  DatasetHandle dataset(H5Dopen2(file_.get(), "events/state", H5P_DEFAULT));
+  DatasetHandle dataset(H5Dopen2(file_->get(), "events/state", H5P_DEFAULT));
   if (!dataset.valid()) fail("open dataset", "/events/state");
   std::vector<std::string> units;
   const AttributeStatus status = read_string_attribute(dataset.get(), "state_units", units);
@@ -329,12 +338,12 @@ std::vector<std::string> TrajectoryReader::event_state_units() const {
 std::vector<TrajectoryReader::Event> TrajectoryReader::events() const {
   silence_hdf5_error_printing();
   // A file without /events (not written by this writer) simply has no events.
-  if (H5Lexists(file_.get(), "events", H5P_DEFAULT) <= 0) return {};
-  DatasetHandle names_dataset(H5Dopen2(file_.get(), "events/name", H5P_DEFAULT));
+  if (H5Lexists(file_->get(), "events", H5P_DEFAULT) <= 0) return {};
+  DatasetHandle names_dataset(H5Dopen2(file_->get(), "events/name", H5P_DEFAULT));
   if (!names_dataset.valid()) fail("open dataset", "/events/name");
-  DatasetHandle time_dataset(H5Dopen2(file_.get(), "events/time", H5P_DEFAULT));
+  DatasetHandle time_dataset(H5Dopen2(file_->get(), "events/time", H5P_DEFAULT));
   if (!time_dataset.valid()) fail("open dataset", "/events/time");
-  DatasetHandle state_dataset(H5Dopen2(file_.get(), "events/state", H5P_DEFAULT));
+  DatasetHandle state_dataset(H5Dopen2(file_->get(), "events/state", H5P_DEFAULT));
   if (!state_dataset.valid()) fail("open dataset", "/events/state");
 
   std::size_t name_rows = 0, time_rows = 0, state_rows = 0, columns = 0, state_columns = 0;

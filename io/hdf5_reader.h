@@ -18,17 +18,17 @@
 //
 // Errors: unknown signal names throw std::invalid_argument listing the signals
 // in the file; HDF5 failures throw std::runtime_error naming file, object and
-// operation. HDF5's own error printing is silenced (io/hdf5_handles.h).
+// operation. HDF5's own error printing is silenced (io/hdf5_handles.h); this
+// header does not include HDF5's.
 //
 // Limits: whole signals are read into memory by read(); read_rows() reads a
 // range of rows for files too large for that.
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "io/hdf5_handles.h"
 
 namespace rlvsim {
 
@@ -45,6 +45,9 @@ class TrajectoryReader {
   /// Opens path read-only; throws std::runtime_error if it is missing, not
   /// HDF5, or not an rlvsim trajectory file.
   explicit TrajectoryReader(const std::string& path);
+  TrajectoryReader(TrajectoryReader&&) noexcept;
+  TrajectoryReader& operator=(TrajectoryReader&&) noexcept;
+  ~TrajectoryReader();
 
   /// Signal (dataset) names under /trajectory, in the writer's declaration order.
   std::vector<std::string> signal_names() const;
@@ -89,8 +92,9 @@ class TrajectoryReader {
   const Signal& signal(const std::string& name) const;
   [[noreturn]] void fail(const std::string& operation, const std::string& object) const;
 
+  struct File;  // the HDF5 handle, kept in the source file so includers do not see HDF5
   std::string path_;
-  FileHandle file_;
+  std::unique_ptr<File> file_;
   std::vector<Signal> signals_;
   std::size_t rows_ = 0;  ///< [rows]
 };

@@ -349,16 +349,16 @@ CampaignRow run_case(const Campaign& c, std::optional<std::size_t> index, Record
     if (r.interrupted) {
       // Extrema of part of a flight would read as a result: a stopped run has none.
       row.outputs.assign(c.outputs.size(), kNaN);
-      row.status = "not run";
+      row.status = CampaignRunStatus::kNotRun;
       row.error = "interrupted at t = " + fmt::format("{:.3f}", r.t_end) + " s";
     } else if (r.success) {
-      row.status = "complete";
+      row.status = CampaignRunStatus::kComplete;
     } else {
-      row.status = "failed";
+      row.status = CampaignRunStatus::kFailed;
       row.error = r.message;
     }
   } catch (const std::exception& e) {
-    row.status = "failed";
+    row.status = CampaignRunStatus::kFailed;
     row.error = e.what();
   }
   row.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -366,6 +366,25 @@ CampaignRow run_case(const Campaign& c, std::optional<std::size_t> index, Record
 }
 
 }  // namespace
+
+const char* to_string(CampaignRunStatus status) {
+  switch (status) {
+    case CampaignRunStatus::kComplete:
+      return "complete";
+    case CampaignRunStatus::kFailed:
+      return "failed";
+    case CampaignRunStatus::kNotRun:
+      break;
+  }
+  return "not run";
+}
+
+CampaignRunStatus parse_campaign_run_status(const std::string& text, const std::string& where) {
+  for (const CampaignRunStatus s : {CampaignRunStatus::kNotRun, CampaignRunStatus::kComplete, CampaignRunStatus::kFailed}) {
+    if (text == to_string(s)) return s;
+  }
+  throw std::runtime_error(where + ": run status '" + text + "', expected 'complete', 'failed' or 'not run'");
+}
 
 CampaignRow run_campaign_case(const Campaign& c, std::size_t index, const std::atomic<int>* interrupt_signal) {
   return run_case(c, index, nullptr, interrupt_signal);
@@ -421,8 +440,8 @@ CampaignResult run_campaign(const Campaign& c, const CampaignOptions& o) {
         k = todo[i];
       }
       CampaignRow row = run_campaign_case(c, k, o.interrupt_signal);
-      const bool row_failed = row.status == "failed";
-      const bool row_stopped = row.status == "not run";
+      const bool row_failed = row.status == CampaignRunStatus::kFailed;
+      const bool row_stopped = row.status == CampaignRunStatus::kNotRun;
       result.rows[k] = std::move(row);  // each slot is written by one thread only
       std::lock_guard<std::mutex> lock(progress_mutex);
       if (o.on_row) o.on_row(result.rows[k]);
@@ -516,7 +535,7 @@ std::vector<char> pack_campaign_row(const CampaignRow& r) {
   Packer p;
   p.put(static_cast<std::uint64_t>(r.index));
   p.put(r.seed);
-  p.put(r.status);
+  p.put(std::string(to_string(r.status)));
   p.put(r.error);
   p.put(r.inputs);
   p.put(r.outputs);
@@ -529,7 +548,7 @@ CampaignRow unpack_campaign_row(const char* data, std::size_t size) {
   CampaignRow r;
   r.index = static_cast<std::size_t>(u.get<std::uint64_t>());
   r.seed = u.get<std::uint64_t>();
-  r.status = u.get_string();
+  r.status = parse_campaign_run_status(u.get_string(), "campaign row message");
   r.error = u.get_string();
   r.inputs = u.get_doubles();
   r.outputs = u.get_doubles();
@@ -544,7 +563,7 @@ std::vector<std::size_t> choose_kept_runs(const Campaign&, const std::vector<Cam
   std::vector<std::size_t> complete;
   std::vector<std::array<double, 2>> points;
   for (const CampaignRow& r : rows) {
-    if (r.status != "complete") continue;
+    if (r.status != CampaignRunStatus::kComplete) continue;
     complete.push_back(r.index);
     const double x = r.outputs.size() > kTouchdownCrossrange ? r.outputs[kTouchdownDownrange] : kNaN;
     const double y = r.outputs.size() > kTouchdownCrossrange ? r.outputs[kTouchdownCrossrange] : kNaN;
@@ -572,7 +591,7 @@ std::vector<std::size_t> choose_kept_runs(const Campaign&, const std::vector<Cam
   }
   std::vector<std::pair<double, std::size_t>> distance;
   for (const CampaignRow& r : rows) {
-    if (r.status != "complete") continue;
+    if (r.status != CampaignRunStatus::kComplete) continue;
     const double x = r.outputs[kTouchdownDownrange] - mx, y = r.outputs[kTouchdownCrossrange] - my;
     if (!std::isfinite(x) || !std::isfinite(y)) continue;
     const double d2 = (syy * x * x - 2.0 * sxy * x * y + sxx * y * y) / det;

@@ -45,7 +45,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/signal_spec.h"
+#include "io/recorded_trajectory.h"
 #include "sim/campaign/dispersion.h"
 
 namespace rlvsim {
@@ -81,12 +81,20 @@ Campaign make_campaign(nlohmann::json config, std::string base_directory, Disper
 /// The fixed outputs of a row, in order (the first entries of Campaign::outputs).
 const std::vector<CampaignOutputSpec>& campaign_output_specs();
 
+/// What became of a run; its text in /runs/status is to_string's.
+enum class CampaignRunStatus { kNotRun, kComplete, kFailed };
+
+/// "not run", "complete" or "failed".
+const char* to_string(CampaignRunStatus status);
+/// The status a /runs/status text names; std::runtime_error naming `where` and the text otherwise.
+CampaignRunStatus parse_campaign_run_status(const std::string& text, const std::string& where);
+
 struct CampaignRow {
   std::size_t index = 0;
   std::uint64_t seed = 0;
   std::vector<double> inputs;   ///< the sample of every parameter
-  std::string status = "not run";  ///< "complete", "failed" or "not run"
-  std::string error;            ///< for "failed"
+  CampaignRunStatus status = CampaignRunStatus::kNotRun;
+  std::string error;            ///< for kFailed (and "interrupted at t = ..." for a stopped kNotRun)
   std::vector<double> outputs;  ///< Campaign::outputs order; NaN where not reached
   double wall_time_s = 0.0;     ///< [s] not reproducible, left out of comparisons
 };
@@ -95,24 +103,6 @@ struct CampaignRow {
 /// Never throws for a failing run: the row says why.
 CampaignRow run_campaign_case(const Campaign& campaign, std::size_t index,
                               const std::atomic<int>* interrupt_signal = nullptr);
-
-/// A run's full trajectory, held in memory: the rows and events that
-/// TrajectoryRecorder would write (sim/run/trajectory_recorder.h), and the
-/// signals and state layout to write them with.
-struct RecordedTrajectory {
-  std::vector<SignalSpec> signals;
-  std::vector<double> rows;  ///< row-major, one row per grid or event time (as the recorder: no repeated time)
-  std::size_t row_count = 0;
-  std::vector<std::string> state_names, state_units;
-  struct Event {
-    std::string name;
-    double time = 0.0;
-    std::vector<double> state;
-  };
-  std::vector<Event> events;
-  nlohmann::json config;  ///< the config as run (dispersion applied)
-  std::string integrator, dynamics;  ///< as the trajectory file's attributes ("bdf", "six_dof", ...)
-};
 
 /// Runs case `index` (or the nominal, undispersed config with index = nullopt:
 /// its row has index 0, seed 0, no inputs) keeping its trajectory too. The row

@@ -4,6 +4,7 @@
 #include <condition_variable>
 #include <cstring>
 #include <deque>
+#include <limits>
 #include <mutex>
 #include <thread>
 
@@ -24,6 +25,7 @@ int default_threads(int requested) {
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
+/// Bit for bit: a kept run flown again must give its campaign row.
 bool same_row(const CampaignRow& a, const CampaignRow& b) {
   if (a.status != b.status || a.error != b.error || a.outputs.size() != b.outputs.size()) return false;
   return a.outputs.empty() || std::memcmp(a.outputs.data(), b.outputs.data(), a.outputs.size() * sizeof(double)) == 0;
@@ -110,10 +112,8 @@ class RunQueue {
   /// Runs a rank > 0 asks for: one for each worker thread waiting with none
   /// queued for it, plus one spare, so that a thread that finishes a run
   /// finds the next one queued instead of waiting out a request's round trip
-  /// (rank 0 answers between its 2 ms sleeps and its row writes). Without the
-  /// spare, rank 1 of `mpirun -n 2` sat idle 2.7 s of a 21.5 s campaign of
-  /// 200 runs (bench_campaign). At the end a rank holds at most one run more
-  /// than rank 0 has left.
+  /// (rank 0 answers between its 2 ms sleeps and its row writes). At the end
+  /// a rank holds at most one run more than rank 0 has left.
   std::size_t hungry() const {
     std::lock_guard<std::mutex> lock(mutex_);
     const std::size_t wanted = waiting_ + 1;
@@ -154,7 +154,7 @@ void keep_trajectories(const Campaign& c, CampaignFile& file, const std::vector<
         result.warnings.push_back(fmt::format(
             "kept run {} flown again does not reproduce its campaign row bit for bit (status '{}' / '{}'): "
             "the trajectory is kept, but the campaign is not reproducible",
-            *index, kept_rows[i].status, rows[*index].status));
+            *index, to_string(kept_rows[i].status), to_string(rows[*index].status)));
       }
       file.write_trajectory(name, trajectories[i], kept_rows[i]);
       result.kept.push_back(name);
@@ -162,213 +162,298 @@ void keep_trajectories(const Campaign& c, CampaignFile& file, const std::vector<
   }
 }
 
+/// What rank 0 decided before any run, as every rank gets it.
+struct CampaignPlan {
+  int exit_code = 0;              ///< non-zero: the job ends at once (1 output error, 2 resume refused)
+  std::vector<std::size_t> runs;  ///< the run indices to do, in the order they are dealt
+};
+
+/// Gives every rank rank 0's plan. On the wire one list: {exit code, run indices...}.
+void share_plan(CampaignTransport* transport, CampaignPlan& plan) {
+  if (transport == nullptr) return;
+  std::vector<std::int64_t> wire;
+  if (transport->rank() == 0) {
+    wire.push_back(plan.exit_code);
+    for (const std::size_t k : plan.runs) wire.push_back(static_cast<std::int64_t>(k));
+  }
+  transport->broadcast(wire);
+  plan.exit_code = wire.empty() ? 1 : static_cast<int>(wire[0]);
+  plan.runs.clear();
+  for (std::size_t i = 1; i < wire.size(); ++i) plan.runs.push_back(static_cast<std::size_t>(wire[i]));
+}
+
+/// One rank's session of a campaign job: planning (rank 0), dealing the runs,
+/// writing (rank 0) or sending the rows, and tallying the result.
+class CampaignSession {
+ public:
+  CampaignSession(const Campaign& c, const CampaignJob& job, CampaignTransport* transport)
+      : c_(c),
+        job_(job),
+        transport_(transport),
+        rank_(transport != nullptr ? transport->rank() : 0),
+        ranks_(transport != nullptr ? transport->size() : 1),
+        n_(static_cast<std::size_t>(job.runs > 0 ? job.runs : c.spec.runs)),
+        runs_(stop_) {
+    result_.ranks = ranks_;
+    result_.threads = default_threads(job.threads);
+  }
+
+  CampaignJobResult run() {
+    CampaignPlan plan;
+    if (rank_ == 0) plan = open_file();
+    share_plan(transport_, plan);
+    if (plan.exit_code != 0) {
+      result_.exit_code = plan.exit_code;
+      if (transport_ != nullptr) transport_->finish();
+      return std::move(result_);
+    }
+    deal_first(plan.runs);
+    run_and_exchange(plan.runs.size());
+    result_.done_now = done_;
+    result_.runs_wall_time_s = seconds_since(start_);
+    result_.interrupted = user_stop() != 0;
+    if (rank_ == 0) {
+      finish_file();
+      tally();
+    } else {
+      result_.wall_time_s = seconds_since(start_);
+      result_.exit_code = result_.interrupted ? 128 + user_stop() : 0;
+    }
+    if (transport_ != nullptr) transport_->finish();
+    return std::move(result_);
+  }
+
+ private:
+  int user_stop() const { return job_.interrupt_signal != nullptr ? job_.interrupt_signal->load() : 0; }
+
+  /// Rank 0: creates or resumes the file and lists its rows; the runs to do are its "not run" rows.
+  CampaignPlan open_file() {
+    CampaignPlan plan;
+    try {
+      if (job_.resume) {
+        file_.emplace(CampaignFile::open_for_resume(job_.output, c_, n_, job_.limits));
+        rows_ = file_->read_rows();
+      } else {
+        file_.emplace(CampaignFile::create(job_.output, c_, n_,
+                                           job_.limits.is_null() ? nlohmann::json::array() : job_.limits));
+        rows_.resize(n_);
+        for (std::size_t k = 0; k < n_; ++k) {
+          rows_[k].index = k;
+          rows_[k].seed = run_seed(c_.spec.base_seed, k);
+          rows_[k].inputs = sample_run(c_.spec, k);
+          rows_[k].outputs.assign(c_.outputs.size(), std::numeric_limits<double>::quiet_NaN());
+        }
+      }
+      for (const CampaignRow& r : rows_) {
+        if (r.status == CampaignRunStatus::kNotRun) plan.runs.push_back(r.index);
+      }
+    } catch (const CampaignMismatch& e) {
+      result_.error = e.what();
+      plan = {2, {}};
+    } catch (const std::exception& e) {
+      result_.error = std::string("output error: ") + e.what();
+      plan = {1, {}};
+    }
+    return plan;
+  }
+
+  /// The first deal: rank r gets position r (rank 0's kept for its own threads);
+  /// rank 0 holds the rest and deals it on demand.
+  void deal_first(const std::vector<std::size_t>& plan) {
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+      const bool first_of_another_rank = i > 0 && i < static_cast<std::size_t>(ranks_);
+      if (rank_ == 0 ? !first_of_another_rank : i == static_cast<std::size_t>(rank_)) runs_.add(plan[i]);
+    }
+    if (rank_ == 0) {
+      runs_.reserve(1);
+      runs_.close();
+      result_.shares.resize(static_cast<std::size_t>(ranks_));
+    }
+  }
+
+  /// Rank 0: a finished row (its own or another rank's) counted, written and stored.
+  void take(CampaignRow row, int source) {
+    if (row.status != CampaignRunStatus::kNotRun) {
+      ++done_;
+      if (row.status == CampaignRunStatus::kFailed) ++failed_;
+      CampaignRankShare& share = result_.shares[static_cast<std::size_t>(source)];
+      ++share.runs;
+      share.busy_s += row.wall_time_s;
+      share.last_row_s = seconds_since(start_);
+    }
+    if (file_ && !write_failed_) {
+      try {
+        file_->write_row(row);
+      } catch (const std::exception& e) {
+        fail_output(e);
+        stop_ = 1;
+      }
+    }
+    if (row.index < rows_.size()) rows_[row.index] = std::move(row);
+    if (job_.progress) job_.progress({done_, failed_, todo_, seconds_since(start_)});
+  }
+
+  void fail_output(const std::exception& e) {
+    write_failed_ = true;
+    result_.error = std::string("output error: ") + e.what();
+  }
+
+  /// The runs go on in a background thread; this thread writes (rank 0) or
+  /// sends the rows, and deals, until every rank is done.
+  void run_and_exchange(std::size_t todo) {
+    todo_ = todo;
+    std::atomic<bool> computing{todo > 0};
+    std::thread worker;
+    if (todo > 0) {
+      worker = std::thread([&] {
+        CampaignOptions o;
+        o.runs = static_cast<long>(n_);
+        o.threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(result_.threads), todo));
+        o.next_run = [&] { return runs_.next(); };
+        o.interrupt_signal = &stop_;
+        o.on_row = [&](const CampaignRow& row) { rows_done_.push(row); };
+        run_campaign(c_, o);
+        computing = false;
+      });
+    }
+    for (;;) {
+      if (const int s = user_stop(); s != 0 && stop_.load() == 0) stop_ = s;
+      // Read `computing` before draining: a row pushed before it turned false is then seen.
+      const bool still_computing = computing.load();
+      bool busy = drain_own_rows();
+      if (transport_ != nullptr) busy = exchange_messages(still_computing) || busy;
+      if (!still_computing) {
+        // A rank > 0 leaves once the answer to its last request is in (rank 0 answers until every rank is done).
+        if (rank_ != 0 && !asking_) {
+          transport_->send_done();
+          break;
+        }
+        if (rank_ == 0 && ranks_done_ == ranks_) break;
+      }
+      if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    if (worker.joinable()) worker.join();
+  }
+
+  /// The rows this process's threads finished: taken (rank 0) or sent to rank 0.
+  bool drain_own_rows() {
+    bool busy = false;
+    CampaignRow row;
+    while (rows_done_.pop(row)) {
+      busy = true;
+      if (rank_ == 0) {
+        take(std::move(row), 0);
+      } else {
+        transport_->send_row(pack_campaign_row(row));
+      }
+    }
+    return busy;
+  }
+
+  /// Answers the messages waiting, and (rank > 0) asks for runs for idle threads.
+  bool exchange_messages(bool still_computing) {
+    bool busy = false;
+    CampaignMessage message;
+    while (transport_->poll(message)) {
+      busy = true;
+      switch (message.kind) {
+        case CampaignMessage::Kind::row:
+          take(unpack_campaign_row(message.row.data(), message.row.size()), message.source);
+          break;
+        case CampaignMessage::Kind::done:
+          ++ranks_done_;
+          break;
+        case CampaignMessage::Kind::request:
+          // Stopping (interrupt, write error): none left, so the rank finishes.
+          transport_->send_runs(message.source,
+                                stop_.load() != 0 ? std::vector<std::int64_t>{} : runs_.take(message.count));
+          break;
+        case CampaignMessage::Kind::runs:
+          asking_ = false;
+          for (const std::int64_t k : message.runs) runs_.add(static_cast<std::size_t>(k));
+          if (message.runs.empty()) runs_.close();
+          break;
+      }
+    }
+    if (rank_ != 0 && !asking_ && still_computing && stop_.load() == 0 && !runs_.closed()) {
+      if (const std::size_t hungry = runs_.hungry(); hungry > 0) {
+        transport_->request_runs(static_cast<std::int64_t>(hungry));
+        asking_ = true;
+        busy = true;
+      }
+    }
+    return busy;
+  }
+
+  /// Rank 0, after the runs: the kept trajectories, the session's attributes, closed.
+  void finish_file() {
+    if (!write_failed_ && !result_.interrupted && job_.keep) {
+      try {
+        keep_trajectories(c_, *file_, rows_, *job_.keep, result_.threads, job_.interrupt_signal, result_);
+      } catch (const std::exception& e) {
+        fail_output(e);
+      }
+      result_.interrupted = user_stop() != 0;
+    }
+    result_.wall_time_s = seconds_since(start_);
+    if (write_failed_) return;
+    try {
+      file_->end_session({result_.interrupted ? "interrupted" : "complete", result_.threads, ranks_,
+                          result_.wall_time_s});
+      file_->close();
+    } catch (const std::exception& e) {
+      fail_output(e);
+    }
+  }
+
+  /// Rank 0: the counts over every row of the file, and the exit code.
+  void tally() {
+    for (const CampaignRow& r : rows_) {
+      switch (r.status) {
+        case CampaignRunStatus::kComplete:
+          ++result_.complete;
+          break;
+        case CampaignRunStatus::kFailed:
+          ++result_.failed;
+          break;
+        case CampaignRunStatus::kNotRun:
+          ++result_.not_run;
+          break;
+      }
+    }
+    result_.rows = std::move(rows_);
+    if (write_failed_) {
+      result_.exit_code = 1;
+    } else if (result_.interrupted) {
+      result_.exit_code = 128 + user_stop();
+    } else {
+      result_.exit_code = result_.complete == 0 ? 1 : 0;
+      if (result_.complete == 0) result_.error = "every run failed";
+    }
+  }
+
+  const Campaign& c_;
+  const CampaignJob& job_;
+  CampaignTransport* transport_;
+  const int rank_, ranks_;
+  const std::size_t n_;
+  const Clock::time_point start_ = Clock::now();
+  CampaignJobResult result_;
+  std::optional<CampaignFile> file_;  ///< rank 0
+  std::vector<CampaignRow> rows_;     ///< rank 0: every row of the file
+  std::atomic<int> stop_{0};          ///< the runs' interrupt: the user's signal, or 1 after a write error
+  RunQueue runs_;
+  RowQueue rows_done_;
+  std::size_t todo_ = 0, done_ = 0, failed_ = 0;
+  int ranks_done_ = 1;
+  bool asking_ = false;  ///< rank > 0: a request for runs waits for its answer
+  bool write_failed_ = false;
+};
+
 }  // namespace
 
 CampaignJobResult run_campaign_job(const Campaign& c, const CampaignJob& job, CampaignTransport* transport) {
-  const auto start = Clock::now();
-  CampaignJobResult result;
-  const int rank = transport != nullptr ? transport->rank() : 0;
-  const int ranks = transport != nullptr ? transport->size() : 1;
-  result.ranks = ranks;
-  result.threads = default_threads(job.threads);
-  const std::size_t n = static_cast<std::size_t>(job.runs > 0 ? job.runs : c.spec.runs);
-
-  // Rank 0 opens the file and decides the runs; message: {exit code, indices...}.
-  std::optional<CampaignFile> file;
-  std::vector<CampaignRow> rows;
-  std::vector<std::int64_t> plan;
-  if (rank == 0) {
-    try {
-      if (job.resume) {
-        file.emplace(CampaignFile::open_for_resume(job.output, c, n, job.limits));
-        rows = file->read_rows();
-      } else {
-        file.emplace(CampaignFile::create(job.output, c, n, job.limits.is_null() ? nlohmann::json::array() : job.limits));
-        rows.resize(n);
-        for (std::size_t k = 0; k < n; ++k) {
-          rows[k].index = k;
-          rows[k].seed = run_seed(c.spec.base_seed, k);
-          rows[k].inputs = sample_run(c.spec, k);
-          rows[k].outputs.assign(c.outputs.size(), std::numeric_limits<double>::quiet_NaN());
-        }
-      }
-      plan.push_back(0);
-      for (const CampaignRow& r : rows) {
-        if (r.status == "not run") plan.push_back(static_cast<std::int64_t>(r.index));
-      }
-    } catch (const CampaignMismatch& e) {
-      result.error = e.what();
-      plan = {2};
-    } catch (const std::exception& e) {
-      result.error = std::string("output error: ") + e.what();
-      plan = {1};
-    }
-  }
-  if (transport != nullptr) transport->broadcast(plan);
-  if (plan.empty() || plan[0] != 0) {
-    result.exit_code = plan.empty() ? 1 : static_cast<int>(plan[0]);
-    if (transport != nullptr) transport->finish();
-    return result;
-  }
-  const std::size_t todo = plan.size() - 1;
-
-  // The first deal: rank r gets position r (rank 0's kept for its own threads); rank 0 deals the rest on demand.
-  std::atomic<int> stop{0};
-  const auto user_stop = [&] { return job.interrupt_signal != nullptr ? job.interrupt_signal->load() : 0; };
-  RunQueue runs(stop);
-  for (std::size_t i = 0; i < todo; ++i) {
-    const bool first_of_another_rank = i > 0 && i < static_cast<std::size_t>(ranks);
-    if (rank == 0 ? !first_of_another_rank : i == static_cast<std::size_t>(rank)) {
-      runs.add(static_cast<std::size_t>(plan[i + 1]));
-    }
-  }
-  if (rank == 0) {
-    runs.reserve(1);
-    runs.close();
-  }
-
-  // The runs go on in the background; this thread writes (rank 0) or sends the rows, and deals.
-  RowQueue queue;
-  std::atomic<bool> computing{todo > 0};
-  std::thread worker;
-  if (todo > 0) {
-    worker = std::thread([&] {
-      CampaignOptions o;
-      o.runs = static_cast<long>(n);
-      o.threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(result.threads), todo));
-      o.next_run = [&] { return runs.next(); };
-      o.interrupt_signal = &stop;
-      o.on_row = [&](const CampaignRow& row) { queue.push(row); };
-      run_campaign(c, o);
-      computing = false;
-    });
-  }
-  int ranks_done = 1;
-  std::size_t done = 0, failed = 0;
-  bool write_failed = false;
-  if (rank == 0) result.shares.resize(static_cast<std::size_t>(ranks));
-  const auto take = [&](CampaignRow row, int source) {
-    if (row.status != "not run") {
-      ++done;
-      if (row.status == "failed") ++failed;
-      CampaignRankShare& share = result.shares[static_cast<std::size_t>(source)];
-      ++share.runs;
-      share.busy_s += row.wall_time_s;
-      share.last_row_s = seconds_since(start);
-    }
-    if (file && !write_failed) {
-      try {
-        file->write_row(row);
-      } catch (const std::exception& e) {
-        write_failed = true;
-        result.error = std::string("output error: ") + e.what();
-        stop = 1;
-      }
-    }
-    if (row.index < rows.size()) rows[row.index] = std::move(row);
-    if (job.progress) job.progress({done, failed, todo, seconds_since(start)});
-  };
-  bool asking = false;  // rank > 0: a request for runs waits for its answer
-  CampaignMessage message;
-  for (;;) {
-    if (const int s = user_stop(); s != 0 && stop.load() == 0) stop = s;
-    bool busy = false;
-    CampaignRow row;
-    // Read `computing` before draining: a row pushed before it turned false is then seen.
-    const bool still_computing = computing.load();
-    while (queue.pop(row)) {
-      busy = true;
-      if (rank == 0) {
-        take(std::move(row), 0);
-      } else {
-        transport->send_row(pack_campaign_row(row));
-      }
-    }
-    if (transport != nullptr) {
-      while (transport->poll(message)) {
-        busy = true;
-        switch (message.kind) {
-          case CampaignMessage::Kind::row:
-            take(unpack_campaign_row(message.row.data(), message.row.size()), message.source);
-            break;
-          case CampaignMessage::Kind::done:
-            ++ranks_done;
-            break;
-          case CampaignMessage::Kind::request:
-            // Stopping (interrupt, write error): none left, so the rank finishes.
-            transport->send_runs(message.source, stop.load() != 0 ? std::vector<std::int64_t>{}
-                                                                  : runs.take(message.count));
-            break;
-          case CampaignMessage::Kind::runs:
-            asking = false;
-            for (const std::int64_t k : message.runs) runs.add(static_cast<std::size_t>(k));
-            if (message.runs.empty()) runs.close();
-            break;
-        }
-      }
-      if (rank != 0 && !asking && still_computing && stop.load() == 0 && !runs.closed()) {
-        if (const std::size_t hungry = runs.hungry(); hungry > 0) {
-          transport->request_runs(static_cast<std::int64_t>(hungry));
-          asking = true;
-          busy = true;
-        }
-      }
-    }
-    if (!still_computing) {
-      // A rank > 0 leaves once the answer to its last request is in (rank 0 answers until every rank is done).
-      if (rank != 0 && !asking) {
-        transport->send_done();
-        break;
-      }
-      if (rank == 0 && ranks_done == ranks) break;
-    }
-    if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  if (worker.joinable()) worker.join();
-  result.done_now = done;
-  result.runs_wall_time_s = seconds_since(start);
-  result.interrupted = user_stop() != 0;
-
-  if (rank == 0) {
-    if (!write_failed && !result.interrupted && job.keep) {
-      try {
-        keep_trajectories(c, *file, rows, *job.keep, result.threads, job.interrupt_signal, result);
-      } catch (const std::exception& e) {
-        write_failed = true;
-        result.error = std::string("output error: ") + e.what();
-      }
-      result.interrupted = user_stop() != 0;
-    }
-    result.wall_time_s = seconds_since(start);
-    if (!write_failed) {
-      try {
-        file->end_session({result.interrupted ? "interrupted" : "complete", result.threads, ranks, result.wall_time_s});
-        file->close();
-      } catch (const std::exception& e) {
-        write_failed = true;
-        result.error = std::string("output error: ") + e.what();
-      }
-    }
-    for (const CampaignRow& r : rows) {
-      if (r.status == "complete") ++result.complete;
-      else if (r.status == "failed") ++result.failed;
-      else ++result.not_run;
-    }
-    result.rows = std::move(rows);
-    if (write_failed) {
-      result.exit_code = 1;
-    } else if (result.interrupted) {
-      result.exit_code = 128 + user_stop();
-    } else {
-      result.exit_code = result.complete == 0 ? 1 : 0;
-      if (result.complete == 0) result.error = "every run failed";
-    }
-  } else {
-    result.wall_time_s = seconds_since(start);
-    result.exit_code = result.interrupted ? 128 + user_stop() : 0;
-  }
-  if (transport != nullptr) transport->finish();
-  return result;
+  return CampaignSession(c, job, transport).run();
 }
 
 }  // namespace rlvsim

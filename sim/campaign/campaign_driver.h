@@ -20,10 +20,7 @@
 // run. A row depends on (config, spec, run index) alone, so the file is
 // bit-identical (apart from wall times) whatever K, the threads per rank and
 // which rank did which run. CampaignJobResult::shares says which rank did how
-// many runs in how much time. Measured (README, Monte Carlo, Throughput; 24
-// dispersed 6-DOF runs of 0.8-5 s, 2 ranks on 2 cores): each rank ran for
-// 94-98 % of the campaign, the last rows at most 1.2 s apart; dealt by
-// position, as before, 8 such runs kept one rank idle for 46 % of it.
+// many runs in how much time (docs/performance.md has measured shares).
 //
 // Kept runs (--keep N): after the runs, rank 0 flies the nominal config and
 // the runs of choose_kept_runs (sim/campaign/campaign.h) again with a recorder, on its
@@ -31,6 +28,12 @@
 // run's row must equal its campaign row bit for bit (a check of
 // reproducibility); a difference is reported in CampaignJobResult::warnings.
 // On resume, runs already under /trajectories are not flown again.
+//
+// Steps (run_campaign_job): rank 0 plans (creates or resumes the file and
+// lists the "not run" rows), every rank gets the plan (an exit code of its
+// own and the run indices), the runs are dealt and their rows written as
+// they come, then rank 0 keeps the trajectories, ends the session and tallies
+// the rows by status.
 //
 // Interrupts: when *interrupt_signal becomes non-zero (Ctrl-C; mpirun
 // forwards SIGINT/SIGTERM to every rank), no run starts, running ones stop

@@ -34,7 +34,7 @@
 // Incremental writing: create() writes every dataset at its full length N
 // with every row "not run" (index, seed and inputs filled in: they depend on
 // (base seed, index) alone), and flushes. write_row() overwrites row k of
-// every dataset and flushes (H5Fflush), so a killed process leaves a file
+// every dataset and flushes, so a killed process leaves a file
 // readable up to its last finished run (the datasets are contiguous and never
 // change size; see io/hdf5_writer.h for why the earliest HDF5 format is kept).
 //
@@ -44,16 +44,18 @@
 // config or spec) if not. Rows whose status is "not run" are then the ones to
 // do; "complete" and "failed" rows are kept (a failure is deterministic).
 //
+// The HDF5 calls are io/campaign_file_writer.h's; this class turns a
+// Campaign and its rows into that writer's plain data.
+//
 // Errors: HDF5 failures throw std::runtime_error naming the file and object.
 
-#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "io/hdf5_handles.h"
+#include "io/campaign_file_writer.h"
 #include "sim/campaign/campaign.h"
 
 namespace rlvsim {
@@ -62,14 +64,6 @@ namespace rlvsim {
 class CampaignMismatch : public std::runtime_error {
  public:
   explicit CampaignMismatch(const std::string& what) : std::runtime_error(what) {}
-};
-
-/// Attributes set when a session ends.
-struct CampaignSessionEnd {
-  std::string status;  ///< "complete" or "interrupted"
-  int threads = 1;     ///< per rank
-  int ranks = 1;
-  double wall_time_s = 0.0;  ///< [s] of this session (added to the file's)
 };
 
 class CampaignFile {
@@ -82,47 +76,26 @@ class CampaignFile {
   static CampaignFile open_for_resume(const std::string& path, const Campaign& campaign, std::size_t runs,
                                       const nlohmann::json& limits = nullptr);
 
-  CampaignFile(CampaignFile&&) = default;
-  CampaignFile& operator=(CampaignFile&&) = default;
-  ~CampaignFile();
-
   /// Every row of the file (the "not run" ones with NaN outputs).
   std::vector<CampaignRow> read_rows() const;
-  /// Row row.index of every dataset, then H5Fflush.
+  /// Row row.index of every dataset, then flushes.
   void write_row(const CampaignRow& row);
   /// True when /trajectories/<name> exists.
-  bool has_trajectory(const std::string& name) const;
-  /// Writes a kept run under /trajectories/<name> (name: "nominal" or the index)
-  /// through TrajectoryWriter into a temporary file beside the campaign
-  /// (<path>.keep-<name>.tmp.h5), copied in and removed; flushed.
+  bool has_trajectory(const std::string& name) const { return writer_.has_trajectory(name); }
+  /// Writes a kept run under /trajectories/<name> (name: "nominal" or the index);
+  /// its root attributes say the row's status and seed.
   void write_trajectory(const std::string& name, const RecordedTrajectory& trajectory, const CampaignRow& row);
   /// Session attributes, status; flushes.
-  void end_session(const CampaignSessionEnd& end);
+  void end_session(const CampaignSessionEnd& end) { writer_.end_session(end); }
   /// Closes; throws on failure.
-  void close();
+  void close() { writer_.close(); }
 
-  const std::string& path() const { return path_; }
+  const std::string& path() const { return writer_.path(); }
 
  private:
-  CampaignFile(std::string path, const Campaign& campaign, std::size_t runs);
-  [[noreturn]] void fail(const std::string& operation, const std::string& object) const;
-  void write_element(const std::string& dataset, hid_t type, std::size_t index, const void* value,
-                     std::size_t columns = 1);
-  void string_attribute(hid_t object, const std::string& object_name, const std::string& key,
-                        const std::vector<std::string>& values, bool scalar);
-  void flush();
-
-  std::string path_;
-  std::vector<CampaignOutputSpec> outputs_;
-  std::size_t parameters_ = 0;
-  std::size_t runs_ = 0;
-  FileHandle file_;
+  explicit CampaignFile(CampaignFileWriter writer) : writer_(std::move(writer)) {}
+  CampaignFileWriter writer_;
 };
-
-/// Copies /trajectories/<name> of a campaign file into a new trajectory file
-/// (the layout of io/hdf5_writer.h at its root) that TrajectoryReader opens.
-/// Throws std::runtime_error naming the files if there is no such run.
-void extract_kept_trajectory(const std::string& campaign_path, const std::string& name, const std::string& out_path);
 
 /// Writes a whole campaign result at once (create + every row + end_session "complete"
 /// or "interrupted").

@@ -106,17 +106,8 @@ std::unique_ptr<RecordableSystem> make_system(const SimConfig& config) {
   } catch (const ConfigError&) {
     throw;
   } catch (const std::exception& e) {
-    // A model's own check at construction: as a ConfigError with a JSON path,
-    // the one a "config error: <path>: ..." text names, else the system's section.
-    const std::string what = e.what();
-    const std::string prefix = "config error: ";
-    if (what.rfind(prefix, 0) == 0) {
-      const std::size_t colon = what.find(": ", prefix.size());
-      if (colon != std::string::npos) {
-        throw ConfigError(what.substr(prefix.size(), colon - prefix.size()), what.substr(colon + 2));
-      }
-    }
-    throw ConfigError(config.mission ? "/mission" : "/vehicle", what);
+    // A model's own check at construction (a bad table, say): a config error of the system's section.
+    throw ConfigError(config.mission ? "/mission" : "/vehicle", e.what());
   }
 }
 
@@ -174,96 +165,110 @@ nlohmann::json apply_overrides(nlohmann::json j, const JobOverrides& o) {
   return j;
 }
 
-JobResult run_job(const nlohmann::json& config_in, const std::string& base_directory,
-                  const JobOptions& options, std::ostream& log) {
-  JobResult result;
-  const auto wall_start = std::chrono::steady_clock::now();
+namespace {
+
+/// What a job runs: the config as run, its system and the signals it writes.
+struct PreparedJob {
   SimConfig config;
   std::unique_ptr<RecordableSystem> system;
   SignalSelection selection;
+};
+
+/// A job that ends before its run: the message to the log, the exit code and status.
+JobResult ended_early(std::ostream& log, const std::string& message, int exit_code, const std::string& reason) {
+  log << message << '\n';
+  JobResult result;
+  result.exit_code = exit_code;
+  result.status = "failed: " + reason;
+  return result;
+}
+
+/// Overrides applied, config parsed, system built (data files read), signals
+/// selected; nullopt after a config error (exit code 2 in `result`).
+std::optional<PreparedJob> prepare_job(const nlohmann::json& config_in, const std::string& base_directory,
+                                       const JobOptions& options, std::ostream& log, JobResult& result) {
+  PreparedJob job;
   try {
     const nlohmann::json as_run = apply_overrides(config_in, options.overrides);
-    config = parse_config(as_run, base_directory);
-    if (options.overrides.ascent_steering_file) override_ascent_steering(config, *options.overrides.ascent_steering_file);
-    system = make_system(config);  // reads data files
-    selection = select_signals(*system, config.output_signals);
+    job.config = parse_config(as_run, base_directory);
+    if (options.overrides.ascent_steering_file) override_ascent_steering(job.config, *options.overrides.ascent_steering_file);
+    job.system = make_system(job.config);  // reads data files
+    job.selection = select_signals(*job.system, job.config.output_signals);
   } catch (const ConfigError& e) {
-    log << e.what() << '\n';
-    result.exit_code = 2;
-    result.status = std::string("failed: ") + e.what();
-    return result;
+    result = ended_early(log, e.what(), 2, e.what());
+    return std::nullopt;
   } catch (const std::exception& e) {
     const std::string what = e.what();
-    log << (what.rfind("config error: ", 0) == 0 ? "" : "config error: ") << what << '\n';
-    result.exit_code = 2;
-    result.status = std::string("failed: ") + e.what();
-    return result;
+    result = ended_early(log, (what.rfind("config error: ", 0) == 0 ? "" : "config error: ") + what, 2, what);
+    return std::nullopt;
   }
+  return job;
+}
 
+/// The output file created, with the attributes known before the run, and
+/// flushed; null after an output error (exit code 1 in `result`, the file removed).
+std::unique_ptr<TrajectoryWriter> open_output(const PreparedJob& job, const JobOptions& options, std::ostream& log,
+                                              JobResult& result) {
   std::unique_ptr<TrajectoryWriter> writer;
   try {
-    check_free_space(options.output_path, config, selection.specs);
-    writer = std::make_unique<TrajectoryWriter>(options.output_path, selection.specs);
-    writer->set_root_attribute("config", config.source.dump(2));
+    check_free_space(options.output_path, job.config, job.selection.specs);
+    writer = std::make_unique<TrajectoryWriter>(options.output_path, job.selection.specs);
+    writer->set_root_attribute("config", job.config.source.dump(2));
     writer->set_root_attribute("rlvsim_version", std::string(kGitDescribe));
-    writer->set_root_attribute("integrator", to_string(config.solver.kind));
-    writer->set_root_attribute("dynamics", config.dynamics == Dynamics::kPointMass ? "point_mass" : "six_dof");
+    writer->set_root_attribute("integrator", to_string(job.config.solver.kind));
+    writer->set_root_attribute("dynamics", job.config.dynamics == Dynamics::kPointMass ? "point_mass" : "six_dof");
     if (options.overrides.ascent_steering_file) {
       writer->set_root_attribute("ascent_steering_override", *options.overrides.ascent_steering_file);
     }
     writer->set_root_attribute("status", "incomplete");
     writer->flush();
+    return writer;
   } catch (const std::exception& e) {
-    log << "output error: " << e.what() << '\n';
-    result.exit_code = 1;
-    result.status = std::string("failed: ") + e.what();
-    if (writer) {
-      try {
-        writer->close();
-      } catch (const std::exception&) {
-        // already reported: the file cannot be written
-      }
-      std::error_code ignored;
-      if (std::filesystem::is_regular_file(options.output_path, ignored)) {
-        std::filesystem::remove(options.output_path, ignored);  // nothing in it but the layout
-      }
-    }
-    return result;
+    result = ended_early(log, std::string("output error: ") + e.what(), 1, e.what());
   }
-
-  std::unique_ptr<TrajectoryRecorder> recorder;
-  try {
-    recorder = std::make_unique<TrajectoryRecorder>(*system, *writer, selection, 1.0, options.output_thread);
-  } catch (const std::exception& e) {
-    log << "output error: " << e.what() << '\n';
-    result.exit_code = 1;
-    result.status = std::string("failed: ") + e.what();
-    return result;
-  }
-  ProgressSink sink(*recorder, *system, config.stop.time_s, options.show_progress, options.interrupt_signal);
-  std::vector<double> y = system->initial_state();
-  bool output_failed = false;
-  try {
-    auto integrator = make_integrator(config.solver);
-    result.run = integrator->integrate(*system, 0.0, y, config.stop.time_s, sink);
-    recorder->finish();  // the rows still queued for the output thread
-  } catch (const OutputError& e) {
-    recorder->finish();  // nothing more is written after a failure: joins the output thread
-    output_failed = true;
-    result.run.success = false;
-    result.run.message = fmt::format("output error at t = {} s: {}", recorder->last_time(), e.what());
-  } catch (const std::exception& e) {
-    result.run.success = false;
-    result.run.message = std::string("t = ") + std::to_string(recorder->last_time()) + " s: " + e.what();
+  if (writer) {
     try {
-      recorder->finish();  // the rows up to the failure
-    } catch (const OutputError& output) {
-      output_failed = true;
-      result.run.message += "; output error: " + std::string(output.what());
+      writer->close();
+    } catch (const std::exception&) {
+      // already reported: the file cannot be written
+    }
+    std::error_code ignored;
+    if (std::filesystem::is_regular_file(options.output_path, ignored)) {
+      std::filesystem::remove(options.output_path, ignored);  // nothing in it but the layout
     }
   }
-  result.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return nullptr;
+}
+
+/// Integrates to /stop/time_s into the recorder; true when an output write failed.
+bool integrate(const PreparedJob& job, TrajectoryRecorder& recorder, const JobOptions& options, RunResult& run) {
+  ProgressSink sink(recorder, *job.system, job.config.stop.time_s, options.show_progress, options.interrupt_signal);
+  std::vector<double> y = job.system->initial_state();
+  try {
+    auto integrator = make_integrator(job.config.solver);
+    run = integrator->integrate(*job.system, 0.0, y, job.config.stop.time_s, sink);
+    recorder.finish();  // the rows still queued for the output thread
+  } catch (const OutputError& e) {
+    recorder.finish();  // nothing more is written after a failure: joins the output thread
+    run.success = false;
+    run.message = fmt::format("output error at t = {} s: {}", recorder.last_time(), e.what());
+    return true;
+  } catch (const std::exception& e) {
+    run.success = false;
+    run.message = std::string("t = ") + std::to_string(recorder.last_time()) + " s: " + e.what();
+    try {
+      recorder.finish();  // the rows up to the failure
+    } catch (const OutputError& output) {
+      run.message += "; output error: " + std::string(output.what());
+      return true;
+    }
+  }
+  return false;
+}
+
+/// Status and exit code from the run, written with the solver statistics; the file closed.
+void close_output(TrajectoryWriter& writer, const JobOptions& options, bool output_failed, std::ostream& log,
+                  JobResult& result) {
   const int signal = options.interrupt_signal != nullptr ? options.interrupt_signal->load() : 0;
   if (result.run.interrupted) {
     result.status = "interrupted";
@@ -273,39 +278,63 @@ JobResult run_job(const nlohmann::json& config_in, const std::string& base_direc
     result.exit_code = result.run.success ? 0 : 1;
   }
   try {
-    write_stats(*writer, result.run.stats);
-    writer->set_root_attribute("wall_time_s", result.wall_time_s);
-    writer->set_root_attribute("status", result.status);
-    if (result.run.interrupted) writer->set_root_attribute("interrupted_at_s", result.run.t_end);
-    writer->close();
+    write_stats(writer, result.run.stats);
+    writer.set_root_attribute("wall_time_s", result.wall_time_s);
+    writer.set_root_attribute("status", result.status);
+    if (result.run.interrupted) writer.set_root_attribute("interrupted_at_s", result.run.t_end);
+    writer.close();
   } catch (const std::exception& e) {
     if (!output_failed) log << "output error: " << e.what() << '\n';
     result.exit_code = 1;
   }
+}
 
+/// What the log says about a run that did not complete: why, and what the file holds.
+void log_unfinished(std::ostream& log, const JobOptions& options, const TrajectoryWriter& writer, bool output_failed,
+                    const RunResult& run) {
   if (output_failed) {
-    log << "run stopped: " << result.run.message << '\n'
+    log << "run stopped: " << run.message << '\n'
         << "the file " << options.output_path << " keeps the rows of its last flush (up to "
-        << writer->rows_written() << " rows)\n";
-    return result;
-  }
-  if (result.run.interrupted) {
-    log << "run interrupted: " << result.run.message << '\n'
-        << "output complete up to t = " << fmt::format("{:.3f}", result.run.t_end) << " s ("
-        << writer->rows_written() << " rows) in " << options.output_path << ", marked interrupted\n";
-    return result;
-  }
-  if (!result.run.success) {
-    log << "run failed: " << result.run.message << '\n'
-        << "partial output (" << writer->rows_written() << " rows) in " << options.output_path
+        << writer.rows_written() << " rows)\n";
+  } else if (run.interrupted) {
+    log << "run interrupted: " << run.message << '\n'
+        << "output complete up to t = " << fmt::format("{:.3f}", run.t_end) << " s (" << writer.rows_written()
+        << " rows) in " << options.output_path << ", marked interrupted\n";
+  } else {
+    log << "run failed: " << run.message << '\n'
+        << "partial output (" << writer.rows_written() << " rows) in " << options.output_path
         << ", marked failed\n";
+  }
+}
+
+}  // namespace
+
+JobResult run_job(const nlohmann::json& config_in, const std::string& base_directory,
+                  const JobOptions& options, std::ostream& log) {
+  JobResult result;
+  const auto wall_start = std::chrono::steady_clock::now();
+  const std::optional<PreparedJob> job = prepare_job(config_in, base_directory, options, log, result);
+  if (!job) return result;
+  const std::unique_ptr<TrajectoryWriter> writer = open_output(*job, options, log, result);
+  if (!writer) return result;
+  std::unique_ptr<TrajectoryRecorder> recorder;
+  try {
+    recorder = std::make_unique<TrajectoryRecorder>(*job->system, *writer, job->selection, 1.0, options.output_thread);
+  } catch (const std::exception& e) {
+    return ended_early(log, std::string("output error: ") + e.what(), 1, e.what());
+  }
+  const bool output_failed = integrate(*job, *recorder, options, result.run);
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  close_output(*writer, options, output_failed, log, result);
+  if (output_failed || result.run.interrupted || !result.run.success) {
+    log_unfinished(log, options, *writer, output_failed, result.run);
     return result;
   }
-  result.summary = fmt::format("{}: {} to t = {:.3f} s with {} ({} steps, {} RHS evaluations, {} events) in {:.3f} s wall\noutput: {}\n",
-                     config.name, result.run.stopped_by_event ? "stopped by event" : "complete",
-                     result.run.t_end, to_string(config.solver.kind), result.run.stats.steps,
-                     result.run.stats.rhs_evaluations, recorder->events_recorded(), result.wall_time_s,
-                     options.output_path);
+  result.summary = fmt::format(
+      "{}: {} to t = {:.3f} s with {} ({} steps, {} RHS evaluations, {} events) in {:.3f} s wall\noutput: {}\n",
+      job->config.name, result.run.stopped_by_event ? "stopped by event" : "complete", result.run.t_end,
+      to_string(job->config.solver.kind), result.run.stats.steps, result.run.stats.rhs_evaluations,
+      recorder->events_recorded(), result.wall_time_s, options.output_path);
   return result;
 }
 
@@ -314,11 +343,7 @@ JobResult run_job_file(const std::string& config_path, const JobOptions& options
   try {
     j = read_json_file(config_path);
   } catch (const std::exception& e) {
-    log << e.what() << '\n';
-    JobResult r;
-    r.exit_code = 2;
-    r.status = std::string("failed: ") + e.what();
-    return r;
+    return ended_early(log, e.what(), 2, e.what());
   }
   const std::string dir =
       std::filesystem::absolute(std::filesystem::path(config_path)).parent_path().string();

@@ -13,9 +13,8 @@
 // guidance, autopilot and allocation), more than the integration's own
 // evaluations per unit time (README Performance). The kinematic signals
 // need only the environment, so a selection of them is evaluated with
-// kinematic_signal_row(): 10,000 instructions a row instead of 36,000 (the
-// WBRV mission at 100 Hz, callgrind: the output thread's 4.52 G become
-// 1.68 G, README Performance); every tool of rlvsim
+// kinematic_signal_row(), at a fraction of a full row's cost
+// (docs/performance.md); every tool of rlvsim
 // (report, plot, compare, export) reads only kinematic signals. Values are
 // the same numbers whatever the selection: a selected column is bit for bit
 // the column of the full row.

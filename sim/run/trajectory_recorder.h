@@ -25,10 +25,10 @@
 // The queue holds at most kQueueBatches batches of kBatchRows rows: a
 // producer that gets ahead waits. The integration runs ahead of the rows in
 // the glide (steps of up to 0.5 s, 50 rows at 100 Hz) and behind them in the
-// boost (steps of 3 ms): a queue of 16 batches (41 s of flight at 100 Hz)
-// blocked the integration 146 times, 0.08 s of a 0.52 s mission, while the
-// output thread sat idle for 0.10 s in the boost. 512 batches (1,310 s at 100
-// Hz, 63 MB of 60-value states at most) hold the glide's backlog. Without a snapshot (the NESC and point-mass
+// boost (steps of 3 ms), so the queue is sized to hold the glide's backlog
+// (512 batches: 1,310 s of flight at 100 Hz, 63 MB of 60-value states at
+// most); a smaller one blocks the integration in the glide while the output
+// thread idles in the boost. Without a snapshot (the NESC and point-mass
 // systems) the rows are evaluated and written on the calling thread.
 // finish() must be called after the integration (it writes what is queued
 // and joins the thread) before the writer is used again; the destructor does
@@ -44,9 +44,8 @@
 // the aerodynamic handover, a few milliseconds of wall time), and every flush
 // rewrites each dataset's partial chunk and is a moment in which a SIGKILL
 // can leave an unreadable file (io/hdf5_writer.h, Crash robustness). A wall-clock interval
-// rather than one of simulated time: at 100 Hz output a flush every 10 s of
-// flight cost 106 H5Fflush calls and partial-block writes a mission, 10 % of
-// the instructions of the whole job (callgrind, README Performance).
+// rather than one of simulated time: a flush per interval of flight at a high
+// output rate costs a large share of the whole job (docs/performance.md).
 // A failed write (disk full, file system gone) throws OutputError, which ends
 // the run (the integrators let a sink's exception through): at once on the
 // calling thread, or from the output thread at the next row or event, or from

@@ -112,6 +112,23 @@ TEST_CASE("run without a config runs the embedded default job, the WBRV mission,
   }
 }
 
+TEST_CASE("report that cannot write a file exits 1 with one line naming it and claims nothing written") {
+  const std::string out = (kTmp / "rlvsim_cli_report_fail.h5").string();
+  REQUIRE(sh("run " + kCase9 + " -o " + out).exit_code == 0);
+  const std::filesystem::path json = kTmp / "rlvsim_cli_report_fail.report.json";
+  const auto refused = [&](const std::string& option, const std::string& path) {
+    const Result r = sh("report " + out + " " + option + " " + path);
+    INFO(r.output);
+    CHECK(r.exit_code == 1);
+    CHECK(r.output.find("report error: cannot write '" + path + "': No such file or directory\n") != std::string::npos);
+    CHECK(r.output.find("wrote") == std::string::npos);
+  };
+  std::filesystem::remove(json);
+  refused("--markdown", "/nonexistent/r.md");
+  CHECK_FALSE(std::filesystem::exists(json));  // the Markdown failed first: nothing else written
+  refused("--json", "/nonexistent/r.json");     // the JSON file failing after the Markdown: the same error
+}
+
 TEST_CASE("compare writes the comparison beside the run, draws Figure 5, and rejects a file without the signals") {
   // The calm-air mission compared with itself: a complete run with every signal compare needs.
   const std::string calm = (kTmp / "rlvsim_cli_calm.h5").string();

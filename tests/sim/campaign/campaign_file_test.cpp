@@ -190,7 +190,7 @@ TEST_CASE("the kept runs are the outliers of the touch-down footprint") {
   std::vector<CampaignRow> rows(11);
   for (std::size_t k = 0; k < rows.size(); ++k) {
     rows[k].index = k;
-    rows[k].status = "complete";
+    rows[k].status = CampaignRunStatus::kComplete;
     rows[k].outputs.assign(c.outputs.size(), 0.0);
     const double a = 2.0 * 3.14159265358979323846 * static_cast<double>(k) / 8.0;
     rows[k].outputs[td] = 6.0e5 + std::cos(a);  // 8 points on a unit circle
@@ -200,7 +200,7 @@ TEST_CASE("the kept runs are the outliers of the touch-down footprint") {
   rows[8].outputs[cr] = 0.0;
   rows[9].outputs[td] = 6.0e5;
   rows[9].outputs[cr] = 6.0;
-  rows[10].status = "failed";  // never kept, however far
+  rows[10].status = CampaignRunStatus::kFailed;  // never kept, however far
   rows[10].outputs[td] = 1e9;
   CHECK(choose_kept_runs(c, rows, 2) == std::vector<std::size_t>{8, 9});
   CHECK(choose_kept_runs(c, rows, 1) == std::vector<std::size_t>{8});  // a tie goes to the lower index
@@ -213,7 +213,7 @@ TEST_CASE("a row survives the MPI message bit for bit") {
   CampaignRow row;
   row.index = 12345;
   row.seed = 0xfedcba9876543210ULL;
-  row.status = "failed";
+  row.status = CampaignRunStatus::kFailed;
   row.error = "t = 12.5 s, phase ascent: non-finite derivative of actuator_position[3]";
   row.inputs = {1.0, -0.0, 1e-300};
   row.outputs = {std::numeric_limits<double>::quiet_NaN(), 3.5, -std::numeric_limits<double>::infinity()};
@@ -241,7 +241,7 @@ TEST_CASE("a 6-DOF row's max deflection and time in saturation match its own tra
   RecordedTrajectory t;
   const CampaignRow row = run_campaign_case_recorded(c, 0, t);
   INFO(row.error);
-  REQUIRE(row.status == "complete");
+  REQUIRE(row.status == CampaignRunStatus::kComplete);
   CHECK(same_bits(row.outputs[output_index(c, "touchdown_time")], run_campaign_case(c, 0).outputs[0]));
   std::size_t width = 0;
   std::vector<std::pair<std::string, std::size_t>> offsets;

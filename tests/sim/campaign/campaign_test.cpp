@@ -95,7 +95,7 @@ TEST_CASE("a campaign gives bit-identical rows with 1 and 2 threads, and run k a
   REQUIRE(b.rows.size() == 4);
   for (std::size_t k = 0; k < 4; ++k) {
     INFO("run " << k << ": " << a.rows[k].error);
-    CHECK(a.rows[k].status == "complete");
+    CHECK(a.rows[k].status == CampaignRunStatus::kComplete);
     check_identical(a.rows[k], b.rows[k]);
   }
   check_identical(run_campaign_case(c, 2), a.rows[2]);
@@ -149,14 +149,14 @@ TEST_CASE("a run made impossible by its dispersion is a row with its error, and 
   REQUIRE(r.rows.size() == 4);
   std::size_t failed = 0;
   for (const CampaignRow& row : r.rows) {
-    INFO(row.index << ": " << row.inputs[0] << " " << row.status << " " << row.error);
+    INFO(row.index << ": " << row.inputs[0] << " " << to_string(row.status) << " " << row.error);
     if (row.inputs[0] < 0.0) {
-      CHECK(row.status == "failed");
+      CHECK(row.status == CampaignRunStatus::kFailed);
       CHECK(row.error.find("/mission/booster/drag_coefficient") != std::string::npos);
       CHECK(std::isnan(row.outputs[output_index("touchdown_downrange")]));
       ++failed;
     } else {
-      CHECK(row.status == "complete");
+      CHECK(row.status == CampaignRunStatus::kComplete);
     }
   }
   CHECK(failed == r.failed);
@@ -200,7 +200,7 @@ TEST_CASE("the shipped config/wbrv/dispersion.json disperses values the mission 
   const Campaign c = make_campaign(config, kDataDir, parse_dispersion(ConfigNode(file.at("dispersion"), "/dispersion")));
   const CampaignRow row = run_campaign_case(c, 0);
   INFO(row.error);
-  CHECK(row.status == "complete");
+  CHECK(row.status == CampaignRunStatus::kComplete);
   CHECK(std::isfinite(row.outputs[output_index("touchdown_latitude")]));
 }
 
@@ -218,7 +218,7 @@ TEST_CASE("an interrupted campaign starts no more runs and keeps every row, mark
   CHECK(r.interrupted);
   REQUIRE(r.rows.size() == 4);
   for (const CampaignRow& row : r.rows) {
-    CHECK(row.status == "not run");
+    CHECK(row.status == CampaignRunStatus::kNotRun);
     CHECK(row.seed == run_seed(2026, row.index));
     CHECK(std::isnan(row.outputs[output_index("apogee_altitude")]));
   }

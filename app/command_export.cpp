@@ -1,0 +1,26 @@
+#include <iostream>
+
+#include "app/commands.h"
+#include "io/csv_export.h"
+
+namespace rlvsim::app {
+
+CLI::App* add_export_command(CLI::App& app, ExportCommandOptions& o) {
+  auto* exp = app.add_subcommand("export", "export /trajectory of a run to CSV");
+  exp->add_option("run", o.input, "HDF5 file written by rlvsim run")->required();
+  exp->add_option("--csv", o.csv, "CSV file to write")->required();
+  return exp;
+}
+
+int run_export_command(const ExportCommandOptions& o) {
+  try {
+    export_trajectory_csv(o.input, o.csv);
+    std::cout << "wrote " << o.csv << '\n';
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "export error: " << e.what() << '\n';
+    return 1;
+  }
+}
+
+}  // namespace rlvsim::app
