@@ -11,7 +11,7 @@
 //
 // Why: a 100 Hz row of every signal costs a whole model evaluation (the loads,
 // guidance, autopilot and allocation), more than the integration's own
-// evaluations per unit time (README Performance). The kinematic signals
+// evaluations per unit time (docs/performance.md). The kinematic signals
 // need only the environment, so a selection of them is evaluated with
 // kinematic_signal_row(), at a fraction of a full row's cost
 // (docs/performance.md); every tool of rlvsim
