@@ -1,6 +1,7 @@
 #include "sim/config/aero_config.h"
 
 #include "io/verified_cache.h"
+#include "sim/config/config_fields.h"
 
 #include <algorithm>
 #include <array>
@@ -26,12 +27,6 @@ std::string number_text(double x) {
   s.precision(10);
   s << x;
   return s.str();
-}
-
-std::string resolve(const std::string& base_directory, const std::string& file) {
-  const std::filesystem::path p(file);
-  if (p.is_absolute() || base_directory.empty()) return file;
-  return (std::filesystem::path(base_directory) / p).lexically_normal().string();
 }
 
 std::string column_list(const CsvTable& csv) {
@@ -124,46 +119,33 @@ LateralTables lateral(const std::array<Table, 3>& t) {
   return out;
 }
 
-/// {scale, offset} of one coefficient (sim/config/aero_config.h).
-CoefficientUncertainty coefficient_uncertainty(const ConfigNode& u, const std::string& key) {
-  CoefficientUncertainty c;
-  if (!u.has(key)) return c;
-  const ConfigNode n = u.object(key);
-  n.expect_only({"scale", "offset"});
-  c.scale = n.in_range("scale", 0.1, 10.0, 1.0);
-  c.offset = n.in_range("offset", -1.0, 1.0, 0.0);
-  return c;
+const Fields<CoefficientUncertainty> kCoefficientUncertaintyFields{
+    "/mission/*_aero/uncertainty/<coefficient>",
+    {{"scale", [](auto& n, auto& k, auto& c) { c.scale = n.in_range(k, 0.1, 10.0, 1.0); }},
+     {"offset", [](auto& n, auto& k, auto& c) { c.offset = n.in_range(k, -1.0, 1.0, 0.0); }}}};
+
+/// Field `key`: the optional {scale, offset} of one coefficient (sim/config/aero_config.h).
+template <class T>
+Field<T> coefficient_field(std::string key, CoefficientUncertainty T::*member) {
+  return {std::move(key), [member](const ConfigNode& n, const std::string& k, T& target) {
+            if (n.has(k)) kCoefficientUncertaintyFields.read(n.object(k), target.*member);
+          }};
 }
 
-WingedBodyAeroUncertainty winged_body_uncertainty(const ConfigNode& n) {
-  WingedBodyAeroUncertainty w;
-  if (!n.has("uncertainty")) return w;
-  const ConfigNode u = n.object("uncertainty");
-  u.expect_only({"CL", "CD", "CS", "Cl", "Cm", "Cn", "description"});
-  u.string("description", "");
-  w.CL = coefficient_uncertainty(u, "CL");
-  w.CD = coefficient_uncertainty(u, "CD");
-  w.CS = coefficient_uncertainty(u, "CS");
-  w.Cl = coefficient_uncertainty(u, "Cl");
-  w.Cm = coefficient_uncertainty(u, "Cm");
-  w.Cn = coefficient_uncertainty(u, "Cn");
-  return w;
-}
+const Fields<WingedBodyAeroUncertainty> kWingedBodyUncertaintyFields{
+    "/mission/winged_body_aero/uncertainty",
+    {coefficient_field("CL", &WingedBodyAeroUncertainty::CL), coefficient_field("CD", &WingedBodyAeroUncertainty::CD),
+     coefficient_field("CS", &WingedBodyAeroUncertainty::CS), coefficient_field("Cl", &WingedBodyAeroUncertainty::Cl),
+     coefficient_field("Cm", &WingedBodyAeroUncertainty::Cm), coefficient_field("Cn", &WingedBodyAeroUncertainty::Cn),
+     text_field<WingedBodyAeroUncertainty>("description")}};
 
-AscentAeroUncertainty ascent_uncertainty(const ConfigNode& n) {
-  AscentAeroUncertainty a;
-  if (!n.has("uncertainty")) return a;
-  const ConfigNode u = n.object("uncertainty");
-  u.expect_only({"CA", "CN", "CS", "Cm", "Cl", "cp_shift_m", "description"});
-  u.string("description", "");
-  a.CA = coefficient_uncertainty(u, "CA");
-  a.CN = coefficient_uncertainty(u, "CN");
-  a.CS = coefficient_uncertainty(u, "CS");
-  a.Cm = coefficient_uncertainty(u, "Cm");
-  a.Cl = coefficient_uncertainty(u, "Cl");
-  a.cp_shift_m = u.in_range("cp_shift_m", -5.0, 5.0, 0.0);
-  return a;
-}
+const Fields<AscentAeroUncertainty> kAscentUncertaintyFields{
+    "/mission/stack_aero/uncertainty",
+    {coefficient_field("CA", &AscentAeroUncertainty::CA), coefficient_field("CN", &AscentAeroUncertainty::CN),
+     coefficient_field("CS", &AscentAeroUncertainty::CS), coefficient_field("Cm", &AscentAeroUncertainty::Cm),
+     coefficient_field("Cl", &AscentAeroUncertainty::Cl),
+     {"cp_shift_m", [](auto& n, auto& k, auto& a) { a.cp_shift_m = n.in_range(k, -5.0, 5.0, 0.0); }},
+     text_field<AscentAeroUncertainty>("description")}};
 
 }  // namespace
 
@@ -177,11 +159,10 @@ struct LongTableInput {
 
 /// The long tables built so far, by file, columns and name, each with the
 /// columns it was built from (io/verified_cache.h). A Monte Carlo campaign
-/// parses every run's config again, and building the winged body's 30 grids
-/// from their long CSV columns (sorting, locating every row) was about a
-/// third of a run's config parsing (callgrind). A table is reused only when
-/// its input columns are bitwise those it was built from. At most 8 M input
-/// values (64 MB) are kept.
+/// parses every run's config again, and building a grid from long CSV
+/// columns (sorting, locating every row) costs far more than comparing the
+/// columns. A table is reused only when its input columns are bitwise those
+/// it was built from. At most 8 M input values (64 MB) are kept.
 using LongTableCache = VerifiedCache<LongTableInput, Table>;
 
 LongTableCache& long_table_cache() {
@@ -288,91 +269,135 @@ Table build_table_from_long_csv(const CsvTable& csv, const std::vector<std::stri
 
 }  // namespace
 
-WingedBodyAeroParameters parse_winged_body_aero(const ConfigNode& n, const std::string& base_directory) {
-  n.expect_only({"reference_area_m2", "reference_span_m", "reference_chord_m", "mrc_body_m", "elevon_panel_share",
-                 "aileron_weight_outer", "aileron_weight_inner", "rudder_share", "min_airspeed_m_s", "tables",
-                 "uncertainty"});
-  WingedBodyAeroParameters p;
-  p.uncertainty = winged_body_uncertainty(n);
-  p.reference_area_m2 = n.positive("reference_area_m2", p.reference_area_m2);
-  p.reference_span_m = n.positive("reference_span_m", p.reference_span_m);
-  p.reference_chord_m = n.positive("reference_chord_m", p.reference_chord_m);
-  p.mrc_body_m = n.vector3("mrc_body_m", p.mrc_body_m);
-  p.elevon_panel_share = n.in_range("elevon_panel_share", 0.0, 1.0, p.elevon_panel_share);
-  if (p.elevon_panel_share == 0.0) {
-    throw ConfigError(n.path() + "/elevon_panel_share", "expected a number in (0, 1], got 0");
-  }
-  p.aileron_weight_outer = n.in_range("aileron_weight_outer", 0.0, 1.0, p.aileron_weight_outer);
-  p.aileron_weight_inner = n.in_range("aileron_weight_inner", 0.0, 1.0, p.aileron_weight_inner);
-  p.rudder_share = n.in_range("rudder_share", 0.0, 1.0, p.rudder_share);
-  if (p.rudder_share == 0.0) throw ConfigError(n.path() + "/rudder_share", "expected a number in (0, 1], got 0");
-  p.min_airspeed_m_s = n.positive("min_airspeed_m_s", p.min_airspeed_m_s);
+namespace {
 
-  const ConfigNode t = n.object("tables");
-  t.expect_only({"basic", "elevon", "body_flap", "speed_brake", "lateral_basic", "lateral_elevon",
-                 "lateral_speed_brake", "aileron", "rudder", "damping_lateral", "pitch_damping"});
-  // Every key first (so that a missing one is reported before any file is read).
-  std::map<std::string, std::string> files;
-  for (const char* key : {"basic", "elevon", "body_flap", "speed_brake", "lateral_basic", "lateral_elevon",
-                          "lateral_speed_brake", "aileron", "rudder", "damping_lateral", "pitch_damping"}) {
-    files[key] = t.string(key);
-    if (files[key].empty()) throw ConfigError(t.path() + "/" + key, "expected a CSV file name or \"none\"");
+/// One file of /mission/winged_body_aero/tables and how its tables are read.
+struct WingedBodyTable {
+  const char* key;
+  void (*read)(const std::string& path, WingedBodyAeroParameters& p);
+};
+
+// In reading order; every key is required (a CSV file name, or "none").
+const WingedBodyTable kWingedBodyTables[] = {
+    {"basic", [](const std::string& f, WingedBodyAeroParameters& p) {
+       p.basic = longitudinal(three_tables(f, "", {"CL", "CD", "Cm"}, false));
+     }},
+    {"elevon", [](const std::string& f, WingedBodyAeroParameters& p) {
+       p.elevon = longitudinal(three_tables(f, "elevon", {"dCL", "dCD", "dCm"}, false));
+     }},
+    {"body_flap", [](const std::string& f, WingedBodyAeroParameters& p) {
+       p.body_flap = longitudinal(three_tables(f, "bodyflap", {"dCL", "dCD", "dCm"}, false));
+     }},
+    {"speed_brake", [](const std::string& f, WingedBodyAeroParameters& p) {
+       p.speed_brake = longitudinal(three_tables(f, "speedbrake", {"dCL", "dCD", "dCm"}, false));
+     }},
+    {"lateral_basic", [](const std::string& f, WingedBodyAeroParameters& p) {
+       p.lateral_basic = lateral(three_tables(f, "beta", {"CY", "Cn", "Cl"}, false));
+     }},
+    {"lateral_elevon", [](const std::string& f, WingedBodyAeroParameters& p) {
+       p.lateral_elevon_per_rad_beta = lateral(three_tables(f, "elevon", {"dCY_beta", "dCn_beta", "dCl_beta"}, true));
+     }},
+    {"lateral_speed_brake", [](const std::string& f, WingedBodyAeroParameters& p) {
+       p.lateral_speed_brake_per_rad_beta =
+           lateral(three_tables(f, "speedbrake", {"dCY_beta", "dCn_beta", "dCl_beta"}, true));
+     }},
+    {"aileron", [](const std::string& f, WingedBodyAeroParameters& p) {
+       p.aileron_per_rad = lateral(three_tables(f, "elevon", {"CY_da", "Cn_da", "Cl_da"}, true));
+     }},
+    {"rudder", [](const std::string& f, WingedBodyAeroParameters& p) {
+       p.rudder_per_rad = lateral(three_tables(f, "speedbrake", {"CY_dr", "Cn_dr", "Cl_dr"}, true));
+     }},
+    {"damping_lateral", [](const std::string& f, WingedBodyAeroParameters& p) {
+       const CsvTable csv = read_csv_table(f);
+       p.Clp = long_table(csv, {"mach"}, "Clp");
+       p.Clr = long_table(csv, {"mach"}, "Clr");
+       p.Cnp = long_table(csv, {"mach"}, "Cnp");
+       p.Cnr = long_table(csv, {"mach"}, "Cnr");
+     }},
+    {"pitch_damping", [](const std::string& f, WingedBodyAeroParameters& p) {
+       CsvTable csv = read_csv_table(f);
+       p.Cmq = long_table(csv, wb_axes(csv, ""), "Cmq");
+     }},
+};
+
+/// The file names of /mission/winged_body_aero/tables, by key.
+using TableFiles = std::map<std::string, std::string>;
+
+std::vector<Field<TableFiles>> winged_body_table_fields() {
+  std::vector<Field<TableFiles>> fields;
+  for (const WingedBodyTable& t : kWingedBodyTables) {
+    fields.push_back({t.key, [](const ConfigNode& n, const std::string& k, TableFiles& files) {
+                        files[k] = n.string(k);
+                        if (files[k].empty()) throw ConfigError(n.path() + "/" + k, "expected a CSV file name or \"none\"");
+                      }});
   }
-  // Reads tables/<key> with `read` unless it is "none".
-  auto load = [&](const std::string& key, const std::function<void(const std::string&)>& read) {
-    const std::string& file = files.at(key);
-    if (file == "none") return;
-    const std::string path = resolve(base_directory, file);
-    with_path<int>(t.path() + "/" + key, [&] {
-      read(path);
+  return fields;
+}
+
+const Fields<TableFiles> kWingedBodyTableFields{"/mission/winged_body_aero/tables", winged_body_table_fields()};
+
+/// /mission/winged_body_aero while it is read: the files after every key.
+struct WingedBodyReading {
+  WingedBodyAeroParameters p;
+  TableFiles files;
+  std::string tables_path;  ///< JSON path of "tables"
+};
+
+/// Field `key`: a share in (0, 1] (0 would remove the surface's authority).
+Field<WingedBodyReading> share_field(std::string key, double WingedBodyAeroParameters::*member) {
+  return {std::move(key), [member](const ConfigNode& n, const std::string& k, WingedBodyReading& r) {
+            r.p.*member = n.in_range(k, 0.0, 1.0, r.p.*member);
+            if (r.p.*member == 0.0) throw ConfigError(n.path() + "/" + k, "expected a number in (0, 1], got 0");
+          }};
+}
+
+const Fields<WingedBodyReading> kWingedBodyFields{
+    "/mission/winged_body_aero",
+    {{"reference_area_m2", [](auto& n, auto& k, auto& r) { r.p.reference_area_m2 = n.positive(k, r.p.reference_area_m2); }},
+     {"reference_span_m", [](auto& n, auto& k, auto& r) { r.p.reference_span_m = n.positive(k, r.p.reference_span_m); }},
+     {"reference_chord_m",
+      [](auto& n, auto& k, auto& r) { r.p.reference_chord_m = n.positive(k, r.p.reference_chord_m); }},
+     {"mrc_body_m", [](auto& n, auto& k, auto& r) { r.p.mrc_body_m = n.vector3(k, r.p.mrc_body_m); }},
+     share_field("elevon_panel_share", &WingedBodyAeroParameters::elevon_panel_share),
+     {"aileron_weight_outer",
+      [](auto& n, auto& k, auto& r) { r.p.aileron_weight_outer = n.in_range(k, 0.0, 1.0, r.p.aileron_weight_outer); }},
+     {"aileron_weight_inner",
+      [](auto& n, auto& k, auto& r) { r.p.aileron_weight_inner = n.in_range(k, 0.0, 1.0, r.p.aileron_weight_inner); }},
+     share_field("rudder_share", &WingedBodyAeroParameters::rudder_share),
+     {"min_airspeed_m_s", [](auto& n, auto& k, auto& r) { r.p.min_airspeed_m_s = n.positive(k, r.p.min_airspeed_m_s); }},
+     {"tables",
+      [](auto& n, auto& k, auto& r) {
+        const ConfigNode t = n.object(k);
+        r.tables_path = t.path();
+        kWingedBodyTableFields.read(t, r.files);
+      }},
+     {"uncertainty",
+      [](auto& n, auto& k, auto& r) {
+        if (n.has(k)) kWingedBodyUncertaintyFields.read(n.object(k), r.p.uncertainty);
+      }}}};
+
+}  // namespace
+
+WingedBodyAeroParameters parse_winged_body_aero(const ConfigNode& n, const std::string& base_directory) {
+  WingedBodyReading r;
+  kWingedBodyFields.read(n, r);
+  for (const WingedBodyTable& t : kWingedBodyTables) {
+    const std::string& file = r.files.at(t.key);
+    if (file == "none") continue;
+    const std::string path = resolve_data_file(base_directory, file);
+    with_path<int>(r.tables_path + "/" + t.key, [&] {
+      t.read(path, r.p);
       return 0;
     });
-  };
-  load("basic", [&](const std::string& f) { p.basic = longitudinal(three_tables(f, "", {"CL", "CD", "Cm"}, false)); });
-  load("elevon", [&](const std::string& f) {
-    p.elevon = longitudinal(three_tables(f, "elevon", {"dCL", "dCD", "dCm"}, false));
-  });
-  load("body_flap", [&](const std::string& f) {
-    p.body_flap = longitudinal(three_tables(f, "bodyflap", {"dCL", "dCD", "dCm"}, false));
-  });
-  load("speed_brake", [&](const std::string& f) {
-    p.speed_brake = longitudinal(three_tables(f, "speedbrake", {"dCL", "dCD", "dCm"}, false));
-  });
-  load("lateral_basic", [&](const std::string& f) {
-    p.lateral_basic = lateral(three_tables(f, "beta", {"CY", "Cn", "Cl"}, false));
-  });
-  load("lateral_elevon", [&](const std::string& f) {
-    p.lateral_elevon_per_rad_beta = lateral(three_tables(f, "elevon", {"dCY_beta", "dCn_beta", "dCl_beta"}, true));
-  });
-  load("lateral_speed_brake", [&](const std::string& f) {
-    p.lateral_speed_brake_per_rad_beta =
-        lateral(three_tables(f, "speedbrake", {"dCY_beta", "dCn_beta", "dCl_beta"}, true));
-  });
-  load("aileron", [&](const std::string& f) {
-    p.aileron_per_rad = lateral(three_tables(f, "elevon", {"CY_da", "Cn_da", "Cl_da"}, true));
-  });
-  load("rudder", [&](const std::string& f) {
-    p.rudder_per_rad = lateral(three_tables(f, "speedbrake", {"CY_dr", "Cn_dr", "Cl_dr"}, true));
-  });
-  load("damping_lateral", [&](const std::string& f) {
-    const CsvTable csv = read_csv_table(f);
-    p.Clp = long_table(csv, {"mach"}, "Clp");
-    p.Clr = long_table(csv, {"mach"}, "Clr");
-    p.Cnp = long_table(csv, {"mach"}, "Cnp");
-    p.Cnr = long_table(csv, {"mach"}, "Cnr");
-  });
-  load("pitch_damping", [&](const std::string& f) {
-    CsvTable csv = read_csv_table(f);
-    p.Cmq = long_table(csv, wb_axes(csv, ""), "Cmq");
-  });
+  }
   // Validate the whole model now, so that a table inconsistent with the model
   // (e.g. a nonzero side force at beta 0) fails at start-up with the path.
   try {
-    const WingedBodyAero check(p);
+    const WingedBodyAero check(r.p);
   } catch (const std::invalid_argument& e) {
-    throw ConfigError(t.path(), e.what());
+    throw ConfigError(r.tables_path, e.what());
   }
-  return p;
+  return std::move(r.p);
 }
 
 namespace {
@@ -446,38 +471,77 @@ std::vector<LiftoffNode> read_nodes(const std::string& path) {
 
 }  // namespace
 
-AscentAeroConfig parse_ascent_aero(const ConfigNode& n, const std::string& base_directory) {
-  n.expect_only({"reference_area_m2", "reference_length_m", "roll_moment_coefficient", "small_alpha_table",
-                 "liftoff", "uncertainty"});
-  AscentAeroConfig c;
-  AscentAeroParameters& s = c.small_alpha;
-  s.uncertainty = ascent_uncertainty(n);
-  s.reference_area_m2 = n.positive("reference_area_m2", s.reference_area_m2);
-  s.reference_length_m = n.positive("reference_length_m", s.reference_length_m);
-  s.roll_moment_coefficient = n.number("roll_moment_coefficient", s.roll_moment_coefficient);
-  const std::string small_file = resolve(base_directory, n.string("small_alpha_table"));
-  s = with_path<AscentAeroParameters>(n.path() + "/small_alpha_table", [&] { return read_small_alpha(small_file, s); });
+namespace {
 
-  const ConfigNode l = n.object("liftoff");
-  l.expect_only({"nodes_table", "switch"});
+/// /mission/stack_aero while it is read: the two files after every key.
+struct AscentReading {
+  AscentAeroConfig c;
+  std::string small_alpha_file, nodes_file;  ///< as written
+  std::string liftoff_path;                  ///< JSON path of "liftoff"
+};
+
+const Fields<LiftoffNodalAeroParameters> kLiftoffSwitchFields{
+    "/mission/stack_aero/liftoff/switch",
+    {{"height_above_pad_m",
+      [](auto& n, auto& k, auto& lp) {
+        if (n.has(k) == n.has("time_since_liftoff_s")) {
+          throw ConfigError(n.path(), "give exactly one of height_above_pad_m, time_since_liftoff_s");
+        }
+        if (!n.has(k)) return;
+        lp.switch_criterion = LiftoffSwitchCriterion::kHeightAbovePad;
+        lp.switch_value = n.positive(k);
+      }},
+     {"time_since_liftoff_s",
+      [](auto& n, auto& k, auto& lp) {
+        if (!n.has(k)) return;
+        lp.switch_criterion = LiftoffSwitchCriterion::kTimeSinceLiftoff;
+        lp.switch_value = n.positive(k);
+      }}}};
+
+const Fields<AscentReading> kLiftoffFields{
+    "/mission/stack_aero/liftoff",
+    {{"nodes_table", [](auto& n, auto& k, auto& r) { r.nodes_file = n.string(k); }},
+     {"switch", [](auto& n, auto& k, auto& r) { kLiftoffSwitchFields.read(n.object(k), r.c.liftoff); }}}};
+
+const Fields<AscentReading> kAscentFields{
+    "/mission/stack_aero",
+    {{"reference_area_m2",
+      [](auto& n, auto& k, auto& r) { r.c.small_alpha.reference_area_m2 = n.positive(k, r.c.small_alpha.reference_area_m2); }},
+     {"reference_length_m",
+      [](auto& n, auto& k, auto& r) {
+        r.c.small_alpha.reference_length_m = n.positive(k, r.c.small_alpha.reference_length_m);
+      }},
+     {"roll_moment_coefficient",
+      [](auto& n, auto& k, auto& r) {
+        r.c.small_alpha.roll_moment_coefficient = n.number(k, r.c.small_alpha.roll_moment_coefficient);
+      }},
+     {"small_alpha_table", [](auto& n, auto& k, auto& r) { r.small_alpha_file = n.string(k); }},
+     {"liftoff",
+      [](auto& n, auto& k, auto& r) {
+        const ConfigNode l = n.object(k);
+        r.liftoff_path = l.path();
+        kLiftoffFields.read(l, r);
+      }},
+     {"uncertainty",
+      [](auto& n, auto& k, auto& r) {
+        if (n.has(k)) kAscentUncertaintyFields.read(n.object(k), r.c.small_alpha.uncertainty);
+      }}}};
+
+}  // namespace
+
+AscentAeroConfig parse_ascent_aero(const ConfigNode& n, const std::string& base_directory) {
+  AscentReading r;
+  kAscentFields.read(n, r);
+  AscentAeroConfig& c = r.c;
+  AscentAeroParameters& s = c.small_alpha;
+  const std::string small_file = resolve_data_file(base_directory, r.small_alpha_file);
+  s = with_path<AscentAeroParameters>(n.path() + "/small_alpha_table", [&] { return read_small_alpha(small_file, s); });
   LiftoffNodalAeroParameters& lp = c.liftoff;
   lp.reference_length_m = s.reference_length_m;
   lp.reference_area_m2 = s.reference_area_m2;
   lp.uncertainty = s.uncertainty;
-  const std::string nodes_file = resolve(base_directory, l.string("nodes_table"));
-  lp.nodes = with_path<std::vector<LiftoffNode>>(l.path() + "/nodes_table", [&] { return read_nodes(nodes_file); });
-  const ConfigNode sw = l.object("switch");
-  sw.expect_only({"height_above_pad_m", "time_since_liftoff_s"});
-  if (sw.has("height_above_pad_m") == sw.has("time_since_liftoff_s")) {
-    throw ConfigError(sw.path(), "give exactly one of height_above_pad_m, time_since_liftoff_s");
-  }
-  if (sw.has("height_above_pad_m")) {
-    lp.switch_criterion = LiftoffSwitchCriterion::kHeightAbovePad;
-    lp.switch_value = sw.positive("height_above_pad_m");
-  } else {
-    lp.switch_criterion = LiftoffSwitchCriterion::kTimeSinceLiftoff;
-    lp.switch_value = sw.positive("time_since_liftoff_s");
-  }
+  const std::string nodes_file = resolve_data_file(base_directory, r.nodes_file);
+  lp.nodes = with_path<std::vector<LiftoffNode>>(r.liftoff_path + "/nodes_table", [&] { return read_nodes(nodes_file); });
   try {
     const AscentAero check_small(c.small_alpha);
   } catch (const std::invalid_argument& e) {
@@ -486,7 +550,7 @@ AscentAeroConfig parse_ascent_aero(const ConfigNode& n, const std::string& base_
   try {
     const LiftoffNodalAero check_liftoff(c.liftoff);
   } catch (const std::invalid_argument& e) {
-    throw ConfigError(l.path() + "/nodes_table", e.what());
+    throw ConfigError(r.liftoff_path + "/nodes_table", e.what());
   }
   return c;
 }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "io/config_reader.h"
+#include "sim/config/config_fields.h"
 
 namespace rlvsim {
 
@@ -16,24 +17,22 @@ namespace rlvsim {
 /// (relative to base_directory; its own folder is then the base for its data).
 template <typename T>
 inline T section(const ConfigNode& mission, const std::string& key, const std::string& base_directory,
-          const std::function<T(const ConfigNode&, const std::string&)>& parse) {
+                 const std::function<T(const ConfigNode&, const std::string&)>& parse) {
   if (!mission.has(key)) throw ConfigError(mission.path() + "/" + key, "missing required key");
   const nlohmann::json& value = mission.json().at(key);
   if (value.is_string()) {
-    std::filesystem::path file(value.get<std::string>());
-    if (file.is_relative()) file = std::filesystem::path(base_directory) / file;
+    const std::string file = resolve_data_file(base_directory, value.get<std::string>());
     nlohmann::json loaded;
     try {
-      loaded = read_json_file(file.lexically_normal().string());
+      loaded = read_json_file(file);
     } catch (const ConfigError& e) {
       throw ConfigError(mission.path() + "/" + key, e.message() + " (" + e.path() + ")");
     }
     try {
-      return parse(ConfigNode(loaded, ""), file.parent_path().string());
+      return parse(ConfigNode(loaded, ""), std::filesystem::path(file).parent_path().string());
     } catch (const ConfigError& e) {
       // Name the file and the path inside it.
-      throw ConfigError(mission.path() + "/" + key + " (" + file.lexically_normal().string() + ")" + e.path(),
-                        e.message());
+      throw ConfigError(mission.path() + "/" + key + " (" + file + ")" + e.path(), e.message());
     }
   }
   return parse(mission.object(key), base_directory);

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "sim/config/config_fields.h"
+
 namespace rlvsim {
 
 namespace {
@@ -36,159 +38,250 @@ Eigen::Vector3d per_axis(const ConfigNode& n, const std::string& key, double lo,
   return x;
 }
 
-void parse_provenance(const ConfigNode& n) {
-  if (n.has("provenance")) (void)n.string("provenance");
+/// Field `key`: a per-axis value in [lo, hi], kept at its default when absent.
+template <class T>
+Field<T> per_axis_field(std::string key, Eigen::Vector3d T::*member, double lo, double hi) {
+  return {std::move(key), [member, lo, hi](const ConfigNode& n, const std::string& k, T& target) {
+            target.*member = per_axis(n, k, lo, hi, target.*member);
+          }};
 }
 
-void parse_gyro(const ConfigNode& n, GyroParameters& g) {
-  n.expect_only({"natural_frequency_rad_s", "damping_ratio", "bias_rad_s", "scale_factor", "noise"});
-  g.natural_frequency_rad_s = per_axis(n, "natural_frequency_rad_s", 1e-3, 1e5, g.natural_frequency_rad_s);
-  g.damping_ratio = per_axis(n, "damping_ratio", 1e-6, 10.0, g.damping_ratio);
-  g.bias_rad_s = per_axis(n, "bias_rad_s", -1.0, 1.0, g.bias_rad_s);
-  g.scale_factor = per_axis(n, "scale_factor", -0.5, 0.5, g.scale_factor);
-  if (const auto noise = n.optional_child("noise")) {
-    noise->expect_only({"standard_deviation_rad_s", "generator"});
-    if (!noise->has("standard_deviation_rad_s")) {
-      throw ConfigError(noise->path() + "/standard_deviation_rad_s", "missing required key");
-    }
-    g.noise_standard_deviation_rad_s = per_axis(*noise, "standard_deviation_rad_s", 0.0, 1.0, Eigen::Vector3d::Zero());
-    g.noise = parse_seeded_noise(noise->object("generator"), "");
-  }
+/// Field `key`: a required per-axis standard deviation in [0, hi] (required
+/// although the reader would default it: a noise object without one is a mistake).
+template <class T>
+Field<T> sigma_field(std::string key, Eigen::Vector3d T::*member, double hi) {
+  return {std::move(key), [member, hi](const ConfigNode& n, const std::string& k, T& target) {
+            if (!n.has(k)) throw ConfigError(n.path() + "/" + k, "missing required key");
+            target.*member = per_axis(n, k, 0.0, hi, Eigen::Vector3d::Zero());
+          }};
 }
 
-void parse_accelerometer(const ConfigNode& n, AccelerometerParameters& a) {
-  n.expect_only({"bias_m_s2", "scale_factor", "lag_time_constant_s", "noise"});
-  a.bias_m_s2 = per_axis(n, "bias_m_s2", -100.0, 100.0, a.bias_m_s2);
-  a.scale_factor = per_axis(n, "scale_factor", -0.5, 0.5, a.scale_factor);
-  if (n.has("lag_time_constant_s")) {
-    a.lag_time_constant_s = per_axis(n, "lag_time_constant_s", 1e-6, 10.0, Eigen::Vector3d::Zero());
-  }
-  if (const auto noise = n.optional_child("noise")) {
-    noise->expect_only({"standard_deviation_m_s2", "generator"});
-    if (!noise->has("standard_deviation_m_s2")) {
-      throw ConfigError(noise->path() + "/standard_deviation_m_s2", "missing required key");
-    }
-    a.noise_standard_deviation_m_s2 = per_axis(*noise, "standard_deviation_m_s2", 0.0, 100.0, Eigen::Vector3d::Zero());
-    a.noise = parse_seeded_noise(noise->object("generator"), "");
-  }
+/// Field `key`: a required noise generator object.
+template <class T>
+Field<T> generator_field(std::string key, std::optional<SeededNoiseParameters> T::*member) {
+  return {std::move(key), [member](const ConfigNode& n, const std::string& k, T& target) {
+            target.*member = parse_seeded_noise(n.object(k), "");
+          }};
 }
 
-/// One FADS quantity; `unit` is the key suffix ("" for Mach, "_rad", "_Pa").
-FadsChannelParameters parse_fads_channel(const ConfigNode& n, const std::string& unit, double bias_bound) {
-  const std::string bias_key = "bias" + unit;
-  const std::string sigma_key = "noise_standard_deviation" + unit;
-  n.expect_only({bias_key, "scale_factor", sigma_key});
-  FadsChannelParameters c;
-  c.bias = n.in_range(bias_key, -bias_bound, bias_bound, 0.0);
-  c.scale_factor = n.in_range("scale_factor", -0.5, 0.5, 0.0);
-  c.noise_standard_deviation = n.in_range(sigma_key, 0.0, bias_bound, 0.0);
-  return c;
+const Fields<GyroParameters> kGyroNoiseFields{
+    "/mission/navigation/ins/gyro/noise",
+    {sigma_field("standard_deviation_rad_s", &GyroParameters::noise_standard_deviation_rad_s, 1.0),
+     generator_field("generator", &GyroParameters::noise)}};
+
+const Fields<GyroParameters> kGyroFields{
+    "/mission/navigation/ins/gyro",
+    {per_axis_field("natural_frequency_rad_s", &GyroParameters::natural_frequency_rad_s, 1e-3, 1e5),
+     per_axis_field("damping_ratio", &GyroParameters::damping_ratio, 1e-6, 10.0),
+     per_axis_field("bias_rad_s", &GyroParameters::bias_rad_s, -1.0, 1.0),
+     per_axis_field("scale_factor", &GyroParameters::scale_factor, -0.5, 0.5),
+     {"noise", [](auto& n, auto& k, auto& g) {
+        if (const auto noise = n.optional_child(k)) kGyroNoiseFields.read(*noise, g);
+      }}}};
+
+const Fields<AccelerometerParameters> kAccelerometerNoiseFields{
+    "/mission/navigation/ins/accelerometer/noise",
+    {sigma_field("standard_deviation_m_s2", &AccelerometerParameters::noise_standard_deviation_m_s2, 100.0),
+     generator_field("generator", &AccelerometerParameters::noise)}};
+
+const Fields<AccelerometerParameters> kAccelerometerFields{
+    "/mission/navigation/ins/accelerometer",
+    {per_axis_field("bias_m_s2", &AccelerometerParameters::bias_m_s2, -100.0, 100.0),
+     per_axis_field("scale_factor", &AccelerometerParameters::scale_factor, -0.5, 0.5),
+     {"lag_time_constant_s",
+      [](auto& n, auto& k, auto& a) {
+        if (n.has(k)) a.lag_time_constant_s = per_axis(n, k, 1e-6, 10.0, Eigen::Vector3d::Zero());
+      }},
+     {"noise", [](auto& n, auto& k, auto& a) {
+        if (const auto noise = n.optional_child(k)) kAccelerometerNoiseFields.read(*noise, a);
+      }}}};
+
+/// The keys of one FADS quantity; `unit` is the key suffix ("" for Mach, "_rad", "_Pa").
+Fields<FadsChannelParameters> fads_channel_fields(const std::string& section, const std::string& unit,
+                                                  double bias_bound) {
+  return {section,
+          {{"bias" + unit, [bias_bound](auto& n, auto& k, auto& c) { c.bias = n.in_range(k, -bias_bound, bias_bound, 0.0); }},
+           {"scale_factor", [](auto& n, auto& k, auto& c) { c.scale_factor = n.in_range(k, -0.5, 0.5, 0.0); }},
+           {"noise_standard_deviation" + unit, [bias_bound](auto& n, auto& k, auto& c) {
+              c.noise_standard_deviation = n.in_range(k, 0.0, bias_bound, 0.0);
+            }}}};
 }
+
+/// One FADS quantity: its key, key suffix, fields and member.
+struct FadsChannel {
+  const char* key;
+  const char* unit;
+  Fields<FadsChannelParameters> fields;
+  FadsChannelParameters FadsParameters::*member;
+};
+
+const FadsChannel kFadsChannels[] = {
+    {"mach", "", fads_channel_fields("/mission/navigation/fads/mach", "", 1.0), &FadsParameters::mach},
+    {"alpha", "_rad", fads_channel_fields("/mission/navigation/fads/alpha", "_rad", 0.2), &FadsParameters::alpha},
+    {"beta", "_rad", fads_channel_fields("/mission/navigation/fads/beta", "_rad", 0.2), &FadsParameters::beta},
+    {"dynamic_pressure", "_Pa", fads_channel_fields("/mission/navigation/fads/dynamic_pressure", "_Pa", 1e5),
+     &FadsParameters::dynamic_pressure}};
+
+std::vector<Field<FadsParameters>> fads_fields() {
+  std::vector<Field<FadsParameters>> fields;
+  for (const FadsChannel& ch : kFadsChannels) {
+    fields.push_back({ch.key, [&ch](const ConfigNode& n, const std::string& k, FadsParameters& p) {
+                        if (n.has(k)) ch.fields.read(n.object(k), p.*ch.member);
+                      }});
+  }
+  fields.push_back({"noise_generator", [](const ConfigNode& n, const std::string& k, FadsParameters& p) {
+                      if (n.has(k)) {
+                        p.noise = parse_seeded_noise(n.object(k), "");
+                        return;
+                      }
+                      for (const FadsChannel& ch : kFadsChannels) {
+                        if ((p.*ch.member).noise_standard_deviation > 0.0) {
+                          throw ConfigError(n.path() + "/" + ch.key + "/noise_standard_deviation" + ch.unit,
+                                            "a noise standard deviation > 0 needs " + n.path() + "/" + k);
+                        }
+                      }
+                    }});
+  return fields;
+}
+
+const Fields<FadsParameters> kFadsFields{"/mission/navigation/fads", fads_fields()};
+
+const Fields<SeededNoiseParameters> kSeededNoiseFields{
+    "/mission/navigation/(noise generator)",
+    {{"seed",
+      [](auto& n, auto& k, auto& p) {
+        const long seed = n.integer(k);
+        if (seed < 0) throw ConfigError(n.path() + "/" + k, "expected an integer >= 0, got " + std::to_string(seed));
+        p.seed = static_cast<std::uint64_t>(seed);
+      }},
+     {"sample_interval_s", [](auto& n, auto& k, auto& p) { p.sample_interval_s = n.in_range(k, 1e-5, 1e3); }},
+     {"duration_s", [](auto& n, auto& k, auto& p) {
+        p.duration_s = n.in_range(k, p.sample_interval_s, 1e7);
+        if (std::ceil(p.duration_s / p.sample_interval_s) > kMaxSamplesPerChannel) {
+          throw ConfigError(n.path() + "/" + k, "expected at most 2.5e7 samples (duration_s / sample_interval_s), got " +
+                                                    format_number(std::ceil(p.duration_s / p.sample_interval_s)));
+        }
+      }}}};
+
+const Fields<InsParameters> kInsToleranceFields{
+    "/mission/navigation/ins/absolute_tolerance",
+    {{"gyro_rate",
+      [](auto& n, auto& k, auto& p) {
+        p.gyro_rate_absolute_tolerance_rad_s = n.in_range(k, 1e-15, 1e6, p.gyro_rate_absolute_tolerance_rad_s);
+      }},
+     {"gyro_rate_dot",
+      [](auto& n, auto& k, auto& p) {
+        p.gyro_rate_dot_absolute_tolerance_rad_s2 = n.in_range(k, 1e-15, 1e6, p.gyro_rate_dot_absolute_tolerance_rad_s2);
+      }},
+     {"nav_quaternion",
+      [](auto& n, auto& k, auto& p) {
+        p.nav_quaternion_absolute_tolerance = n.in_range(k, 1e-15, 1e6, p.nav_quaternion_absolute_tolerance);
+      }},
+     {"accel_lag", [](auto& n, auto& k, auto& p) {
+        p.accel_lag_absolute_tolerance_m_s2 = n.in_range(k, 1e-15, 1e6, p.accel_lag_absolute_tolerance_m_s2);
+      }}}};
+
+const Fields<InsParameters> kInsFields{
+    "/mission/navigation/ins",
+    {{"gyro", [](auto& n, auto& k, auto& p) {
+        if (const auto g = n.optional_child(k)) kGyroFields.read(*g, p.gyro);
+      }},
+     {"accelerometer", [](auto& n, auto& k, auto& p) {
+        if (const auto a = n.optional_child(k)) kAccelerometerFields.read(*a, p.accelerometer);
+      }},
+     {"nav_quaternion_norm_gain_1_s",
+      [](auto& n, auto& k, auto& p) {
+        p.nav_quaternion_norm_gain_1_s = n.in_range(k, 0.0, 100.0, p.nav_quaternion_norm_gain_1_s);
+      }},
+     {"absolute_tolerance", [](auto& n, auto& k, auto& p) {
+        if (const auto tol = n.optional_child(k)) kInsToleranceFields.read(*tol, p);
+      }}}};
+
+const Fields<NavigationParameters> kNavigationFields{
+    "/mission/navigation",
+    {text_field<NavigationParameters>("provenance"),
+     {"ins", [](auto& n, auto& k, auto& p) { p.ins = parse_ins(n.object(k), ""); }},
+     {"fads", [](auto& n, auto& k, auto& p) {
+        if (n.has(k)) p.fads = parse_fads(n.object(k), "");
+      }}}};
+
+const Fields<HeatingParameters> kSuttonGravesFields{
+    "/mission/heating/sutton_graves",
+    {{"k_kg0.5_per_m", [](auto& n, auto& k, auto& p) { p.sutton_graves_k = n.in_range(k, 1e-6, 1e-2, p.sutton_graves_k); }}}};
+
+const Fields<HeatingParameters> kTauberFields{
+    "/mission/heating/tauber",
+    {{"c_kg0.5_per_m", [](auto& n, auto& k, auto& p) { p.tauber_c = n.in_range(k, 1e-6, 1e-2, p.tauber_c); }}}};
+
+const Fields<HeatingParameters> kDetraKempRiddellFields{
+    "/mission/heating/detra_kemp_riddell",
+    {{"c_W_per_m1.5", [](auto& n, auto& k, auto& p) { p.detra_kemp_riddell_c = n.in_range(k, 1e3, 1e12, p.detra_kemp_riddell_c); }},
+     {"reference_density_kg_m3",
+      [](auto& n, auto& k, auto& p) {
+        p.detra_kemp_riddell_reference_density_kg_m3 =
+            n.in_range(k, 1e-6, 100.0, p.detra_kemp_riddell_reference_density_kg_m3);
+      }},
+     {"reference_speed_m_s",
+      [](auto& n, auto& k, auto& p) {
+        p.detra_kemp_riddell_reference_speed_m_s = n.in_range(k, 1.0, 1e5, p.detra_kemp_riddell_reference_speed_m_s);
+      }},
+     {"speed_exponent", [](auto& n, auto& k, auto& p) {
+        p.detra_kemp_riddell_speed_exponent = n.in_range(k, 1.0, 5.0, p.detra_kemp_riddell_speed_exponent);
+      }}}};
+
+/// Field `key`: an optional object of the heating read with `fields`.
+Field<HeatingParameters> heating_object(std::string key, const Fields<HeatingParameters>& fields) {
+  return {std::move(key), [&fields](const ConfigNode& n, const std::string& k, HeatingParameters& p) {
+            if (n.has(k)) fields.read(n.object(k), p);
+          }};
+}
+
+const Fields<HeatingParameters> kHeatingFields{
+    "/mission/heating",
+    {text_field<HeatingParameters>("provenance"),
+     {"correlation",
+      [](auto& n, auto& k, auto& p) {
+        p.correlation = parse_heating_correlation(n.one_of(k, {"sutton_graves", "tauber", "detra_kemp_riddell"}, "sutton_graves"));
+      }},
+     {"nose_radius_m", [](auto& n, auto& k, auto& p) { p.nose_radius_m = n.in_range(k, 1e-3, 10.0); }},
+     {"wall_enthalpy_ratio",
+      [](auto& n, auto& k, auto& p) { p.wall_enthalpy_ratio = n.in_range(k, 0.0, 0.99, p.wall_enthalpy_ratio); }},
+     heating_object("sutton_graves", kSuttonGravesFields),
+     heating_object("tauber", kTauberFields),
+     heating_object("detra_kemp_riddell", kDetraKempRiddellFields),
+     {"heat_load_absolute_tolerance_J_m2", [](auto& n, auto& k, auto& p) {
+        p.heat_load_absolute_tolerance_J_m2 = n.in_range(k, 1e-12, 1e6, p.heat_load_absolute_tolerance_J_m2);
+      }}}};
 
 }  // namespace
 
 SeededNoiseParameters parse_seeded_noise(const ConfigNode& n, const std::string& /*base_directory*/) {
-  n.expect_only({"seed", "sample_interval_s", "duration_s"});
   SeededNoiseParameters p;
-  const long seed = n.integer("seed");
-  if (seed < 0) throw ConfigError(n.path() + "/seed", "expected an integer >= 0, got " + std::to_string(seed));
-  p.seed = static_cast<std::uint64_t>(seed);
-  p.sample_interval_s = n.in_range("sample_interval_s", 1e-5, 1e3);
-  p.duration_s = n.in_range("duration_s", p.sample_interval_s, 1e7);
-  if (std::ceil(p.duration_s / p.sample_interval_s) > kMaxSamplesPerChannel) {
-    throw ConfigError(n.path() + "/duration_s",
-                      "expected at most 2.5e7 samples (duration_s / sample_interval_s), got " +
-                          format_number(std::ceil(p.duration_s / p.sample_interval_s)));
-  }
+  kSeededNoiseFields.read(n, p);
   return p;
 }
 
 InsParameters parse_ins(const ConfigNode& n, const std::string& /*base_directory*/) {
-  n.expect_only({"gyro", "accelerometer", "nav_quaternion_norm_gain_1_s", "absolute_tolerance"});
   InsParameters p;
-  if (const auto g = n.optional_child("gyro")) parse_gyro(*g, p.gyro);
-  if (const auto a = n.optional_child("accelerometer")) parse_accelerometer(*a, p.accelerometer);
-  p.nav_quaternion_norm_gain_1_s = n.in_range("nav_quaternion_norm_gain_1_s", 0.0, 100.0, p.nav_quaternion_norm_gain_1_s);
-  if (const auto tol = n.optional_child("absolute_tolerance")) {
-    tol->expect_only({"gyro_rate", "gyro_rate_dot", "nav_quaternion", "accel_lag"});
-    p.gyro_rate_absolute_tolerance_rad_s = tol->in_range("gyro_rate", 1e-15, 1e6, p.gyro_rate_absolute_tolerance_rad_s);
-    p.gyro_rate_dot_absolute_tolerance_rad_s2 =
-        tol->in_range("gyro_rate_dot", 1e-15, 1e6, p.gyro_rate_dot_absolute_tolerance_rad_s2);
-    p.nav_quaternion_absolute_tolerance = tol->in_range("nav_quaternion", 1e-15, 1e6, p.nav_quaternion_absolute_tolerance);
-    p.accel_lag_absolute_tolerance_m_s2 = tol->in_range("accel_lag", 1e-15, 1e6, p.accel_lag_absolute_tolerance_m_s2);
-  }
+  kInsFields.read(n, p);
   return p;
 }
 
 FadsParameters parse_fads(const ConfigNode& n, const std::string& /*base_directory*/) {
-  n.expect_only({"mach", "alpha", "beta", "dynamic_pressure", "noise_generator"});
   FadsParameters p;
-  struct Entry {
-    const char* key;
-    const char* unit;
-    double bias_bound;
-    FadsChannelParameters* target;
-  };
-  const Entry entries[] = {{"mach", "", 1.0, &p.mach},
-                           {"alpha", "_rad", 0.2, &p.alpha},
-                           {"beta", "_rad", 0.2, &p.beta},
-                           {"dynamic_pressure", "_Pa", 1e5, &p.dynamic_pressure}};
-  for (const Entry& e : entries) {
-    if (n.has(e.key)) *e.target = parse_fads_channel(n.object(e.key), e.unit, e.bias_bound);
-  }
-  if (n.has("noise_generator")) {
-    p.noise = parse_seeded_noise(n.object("noise_generator"), "");
-  } else {
-    for (const Entry& e : entries) {
-      if (e.target->noise_standard_deviation > 0.0) {
-        throw ConfigError(n.path() + "/" + e.key + "/noise_standard_deviation" + e.unit,
-                          "a noise standard deviation > 0 needs " + n.path() + "/noise_generator");
-      }
-    }
-  }
+  kFadsFields.read(n, p);
   return p;
 }
 
-NavigationParameters parse_navigation(const ConfigNode& n, const std::string& base_directory) {
-  n.expect_only({"provenance", "ins", "fads"});
-  parse_provenance(n);
+NavigationParameters parse_navigation(const ConfigNode& n, const std::string& /*base_directory*/) {
   NavigationParameters p;
-  p.ins = parse_ins(n.object("ins"), base_directory);
-  if (n.has("fads")) p.fads = parse_fads(n.object("fads"), base_directory);
+  kNavigationFields.read(n, p);
   return p;
 }
 
 HeatingParameters parse_heating(const ConfigNode& n, const std::string& /*base_directory*/) {
-  n.expect_only({"provenance", "correlation", "nose_radius_m", "wall_enthalpy_ratio", "sutton_graves", "tauber",
-                 "detra_kemp_riddell", "heat_load_absolute_tolerance_J_m2"});
-  parse_provenance(n);
   HeatingParameters p;
-  p.correlation = parse_heating_correlation(
-      n.one_of("correlation", {"sutton_graves", "tauber", "detra_kemp_riddell"}, "sutton_graves"));
-  p.nose_radius_m = n.in_range("nose_radius_m", 1e-3, 10.0);
-  p.wall_enthalpy_ratio = n.in_range("wall_enthalpy_ratio", 0.0, 0.99, p.wall_enthalpy_ratio);
-  if (n.has("sutton_graves")) {
-    const ConfigNode o = n.object("sutton_graves");
-    o.expect_only({"k_kg0.5_per_m"});
-    p.sutton_graves_k = o.in_range("k_kg0.5_per_m", 1e-6, 1e-2, p.sutton_graves_k);
-  }
-  if (n.has("tauber")) {
-    const ConfigNode o = n.object("tauber");
-    o.expect_only({"c_kg0.5_per_m"});
-    p.tauber_c = o.in_range("c_kg0.5_per_m", 1e-6, 1e-2, p.tauber_c);
-  }
-  if (n.has("detra_kemp_riddell")) {
-    const ConfigNode o = n.object("detra_kemp_riddell");
-    o.expect_only({"c_W_per_m1.5", "reference_density_kg_m3", "reference_speed_m_s", "speed_exponent"});
-    p.detra_kemp_riddell_c = o.in_range("c_W_per_m1.5", 1e3, 1e12, p.detra_kemp_riddell_c);
-    p.detra_kemp_riddell_reference_density_kg_m3 =
-        o.in_range("reference_density_kg_m3", 1e-6, 100.0, p.detra_kemp_riddell_reference_density_kg_m3);
-    p.detra_kemp_riddell_reference_speed_m_s =
-        o.in_range("reference_speed_m_s", 1.0, 1e5, p.detra_kemp_riddell_reference_speed_m_s);
-    p.detra_kemp_riddell_speed_exponent = o.in_range("speed_exponent", 1.0, 5.0, p.detra_kemp_riddell_speed_exponent);
-  }
-  p.heat_load_absolute_tolerance_J_m2 =
-      n.in_range("heat_load_absolute_tolerance_J_m2", 1e-12, 1e6, p.heat_load_absolute_tolerance_J_m2);
+  kHeatingFields.read(n, p);
   return p;
 }
 

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "io/csv_table.h"
+#include "sim/config/config_fields.h"
 
 namespace rlvsim {
 namespace {
@@ -18,17 +19,11 @@ constexpr double kMaxCant_rad = 0.35;         // [rad] 20 deg: beyond any single
 constexpr double kMinScale = 0.5, kMaxScale = 1.5;  // [-]
 constexpr double kMaxCgOffset_m = 1.0;               // [m]
 
-std::string resolve(const std::string& base_directory, const std::string& file) {
-  const std::filesystem::path p(file);
-  if (p.is_absolute() || base_directory.empty()) return file;
-  return (std::filesystem::path(base_directory) / p).lexically_normal().string();
-}
-
-/// The required string "file", resolved; empty names are a config error.
-std::string data_file(const ConfigNode& node, const std::string& base_directory) {
-  const std::string file = node.string("file");
-  if (file.empty()) throw ConfigError(node.path() + "/file", "expected a file name, got \"\"");
-  return resolve(base_directory, file);
+/// The required string "file"; an empty name is a config error.
+std::string file_name(const ConfigNode& node, const std::string& key) {
+  const std::string file = node.string(key);
+  if (file.empty()) throw ConfigError(node.path() + "/" + key, "expected a file name, got \"\"");
+  return file;
 }
 
 /// [pitch, yaw] of small angles, each within +-limit.
@@ -54,27 +49,65 @@ CsvTable read_file(const ConfigNode& node, const std::string& path,
   }
 }
 
+/// A motor or mass-properties object while it is read: its file after every key.
+template <class P>
+struct WithFile {
+  P p;
+  std::string file;  ///< as written
+};
+
+const Fields<WithFile<SolidMotorParameters>> kSolidMotorFields{
+    "/mission/motor",
+    {{"file", [](auto& n, auto& k, auto& r) { r.file = file_name(n, k); }},
+     {"nozzle_exit_area_m2", [](auto& n, auto& k, auto& r) { r.p.nozzle_exit_area_m2 = n.in_range(k, 0.0, 100.0); }},
+     {"nozzle_exit_body_m", [](auto& n, auto& k, auto& r) { r.p.nozzle_exit_body_m = n.vector3(k); }},
+     {"mounting_misalignment_rad",
+      [](auto& n, auto& k, auto& r) { r.p.mounting_misalignment_rad = angle_pair(n, k, kMaxMisalignment_rad); }},
+     {"cant_rad", [](auto& n, auto& k, auto& r) { r.p.cant_rad = n.in_range(k, -kMaxCant_rad, kMaxCant_rad, 0.0); }},
+     {"thrust_misalignment_rad",
+      [](auto& n, auto& k, auto& r) { r.p.thrust_misalignment_rad = angle_pair(n, k, kMaxMisalignment_rad); }},
+     {"mass_consistency_tolerance_kg",
+      [](auto& n, auto& k, auto& r) {
+        r.p.mass_consistency_tolerance_kg = n.in_range(k, 1e-9, 1e3, r.p.mass_consistency_tolerance_kg);
+      }},
+     {"thrust_scale", [](auto& n, auto& k, auto& r) { r.p.thrust_scale = n.in_range(k, kMinScale, kMaxScale, 1.0); }},
+     {"burn_rate_scale",
+      [](auto& n, auto& k, auto& r) { r.p.burn_rate_scale = n.in_range(k, kMinScale, kMaxScale, 1.0); }},
+     {"interpolation", [](auto& n, auto& k, auto& r) { r.p.interpolation = table_interpolation(n, k); }},
+     text_field<WithFile<SolidMotorParameters>>("description"),
+     text_field<WithFile<SolidMotorParameters>>("provenance")}};
+
+const Fields<WithFile<MassPropertiesParameters>> kMassPropertiesFields{
+    "/mission/*_mass (mass properties)",
+    {{"file", [](auto& n, auto& k, auto& r) { r.file = file_name(n, k); }},
+     {"key",
+      [](auto& n, auto& k, auto& r) {
+        r.p.key = n.one_of(k, {"time", "mass"}, "time") == "mass" ? MassPropertiesKey::kMass : MassPropertiesKey::kTime;
+      }},
+     {"edge", [](auto& n, auto& k, auto& r) { r.p.edge = parse_edge_policy(n.one_of(k, {"clamp", "error"}, "clamp")); }},
+     {"cg_offset_body_m",
+      [](auto& n, auto& k, auto& r) {
+        r.p.cg_offset_body_m = n.vector3(k, Eigen::Vector3d::Zero());
+        for (int i = 0; i < 3; ++i) {
+          if (!(std::abs(r.p.cg_offset_body_m[i]) <= kMaxCgOffset_m)) {
+            throw ConfigError(n.path() + "/" + k + "/" + std::to_string(i),
+                              fmt::format("expected an offset in [-{0}, {0}] m, got {1}", kMaxCgOffset_m,
+                                          r.p.cg_offset_body_m[i]));
+          }
+        }
+      }},
+     {"inertia_scale", [](auto& n, auto& k, auto& r) { r.p.inertia_scale = n.in_range(k, kMinScale, kMaxScale, 1.0); }},
+     {"interpolation", [](auto& n, auto& k, auto& r) { r.p.interpolation = table_interpolation(n, k); }},
+     text_field<WithFile<MassPropertiesParameters>>("description"),
+     text_field<WithFile<MassPropertiesParameters>>("provenance")}};
+
 }  // namespace
 
 SolidMotorParameters parse_solid_motor(const ConfigNode& node, const std::string& base_directory) {
-  node.expect_only({"file", "nozzle_exit_area_m2", "nozzle_exit_body_m", "mounting_misalignment_rad",
-                    "cant_rad", "thrust_misalignment_rad", "mass_consistency_tolerance_kg",
-                    "thrust_scale", "burn_rate_scale", "interpolation", "description", "provenance"});
-  node.string("description", "");  // type checks only
-  node.string("provenance", "");
-  SolidMotorParameters p;
-  const std::string path = data_file(node, base_directory);
-  p.interpolation = table_interpolation(node);
-  p.nozzle_exit_area_m2 = node.in_range("nozzle_exit_area_m2", 0.0, 100.0);
-  p.nozzle_exit_body_m = node.vector3("nozzle_exit_body_m");
-  p.mounting_misalignment_rad = angle_pair(node, "mounting_misalignment_rad", kMaxMisalignment_rad);
-  p.cant_rad = node.in_range("cant_rad", -kMaxCant_rad, kMaxCant_rad, 0.0);
-  p.thrust_misalignment_rad = angle_pair(node, "thrust_misalignment_rad", kMaxMisalignment_rad);
-  p.mass_consistency_tolerance_kg =
-      node.in_range("mass_consistency_tolerance_kg", 1e-9, 1e3, p.mass_consistency_tolerance_kg);
-  p.thrust_scale = node.in_range("thrust_scale", kMinScale, kMaxScale, 1.0);
-  p.burn_rate_scale = node.in_range("burn_rate_scale", kMinScale, kMaxScale, 1.0);
-
+  WithFile<SolidMotorParameters> r;
+  kSolidMotorFields.read(node, r);
+  SolidMotorParameters& p = r.p;
+  const std::string path = resolve_data_file(base_directory, r.file);
   const CsvTable csv = read_file(node, path,
                                  {"burn_time_s", "thrust_vac_N", "mdot_propellant_kg_s",
                                   "mdot_consumable_kg_s", "propellant_mass_kg", "consumable_mass_kg"});
@@ -97,25 +130,10 @@ SolidMotorParameters parse_solid_motor(const ConfigNode& node, const std::string
 
 MassPropertiesParameters parse_mass_properties(const ConfigNode& node,
                                                const std::string& base_directory) {
-  node.expect_only({"file", "key", "edge", "cg_offset_body_m", "inertia_scale", "interpolation", "description",
-                    "provenance"});
-  node.string("description", "");  // type checks only
-  node.string("provenance", "");
-  MassPropertiesParameters p;
-  const std::string path = data_file(node, base_directory);
-  p.key = node.one_of("key", {"time", "mass"}, "time") == "mass" ? MassPropertiesKey::kMass
-                                                                : MassPropertiesKey::kTime;
-  p.edge = parse_edge_policy(node.one_of("edge", {"clamp", "error"}, "clamp"));
-  p.cg_offset_body_m = node.vector3("cg_offset_body_m", Eigen::Vector3d::Zero());
-  for (int i = 0; i < 3; ++i) {
-    if (!(std::abs(p.cg_offset_body_m[i]) <= kMaxCgOffset_m)) {
-      throw ConfigError(node.path() + "/cg_offset_body_m/" + std::to_string(i),
-                        fmt::format("expected an offset in [-{0}, {0}] m, got {1}", kMaxCgOffset_m, p.cg_offset_body_m[i]));
-    }
-  }
-  p.inertia_scale = node.in_range("inertia_scale", kMinScale, kMaxScale, 1.0);
-  p.interpolation = table_interpolation(node);
-
+  WithFile<MassPropertiesParameters> r;
+  kMassPropertiesFields.read(node, r);
+  MassPropertiesParameters& p = r.p;
+  const std::string path = resolve_data_file(base_directory, r.file);
   const CsvTable csv = read_file(node, path,
                                  {"time_s", "mass_kg", "x_cg_m", "y_cg_m", "z_cg_m", "Ixx_kg_m2",
                                   "Iyy_kg_m2", "Izz_kg_m2", "Ixy_kg_m2", "Ixz_kg_m2", "Iyz_kg_m2"});

@@ -3,7 +3,10 @@
 // JSON config (SI units, radians; key names carry their unit). parse_config()
 // validates everything before anything runs: an unknown key, a missing
 // required key, a wrong type or a value out of range throws ConfigError whose
-// message names the JSON path and what was expected.
+// message names the JSON path and what was expected. Every data file the
+// config names is read here too (the structs hold the parsed tables). Each
+// object's keys come from one table (sim/config/config_fields.h); every key
+// with its unit, range and default is in docs/config.md.
 //
 // Top-level keys:
 //   name, description        strings
@@ -35,7 +38,9 @@
 
 #include "model/earth_constants.h"
 #include "model/staged_propulsion.h"
+#include "model/gravity.h"
 #include "model/table.h"
+#include "model/table_atmosphere.h"
 #include "model/tabulated_rocket_aero.h"
 #include "sim/config/wind_config.h"
 #include "solvers/integrator.h"
@@ -45,29 +50,20 @@ namespace rlvsim {
 struct MissionConfig;  // sim/config/mission_config.h
 
 struct GravityConfig {
-  std::string model = "j2";  ///< "j2" (eq. 15) or "point_mass"
+  GravityModel model = GravityModel::kJ2;  ///< "j2" (eq. 15) or "point_mass"
 };
 
 struct AtmosphereConfig {
-  std::string model = "us1976";  ///< "us1976" or "table"
-  std::string file;              ///< CSV with altitude_m, temperature_K, pressure_Pa, density_kg_m3 (model "table")
-  std::string altitude_policy = "clamp";  ///< outside the model's range: "clamp" or "error"
+  enum class Model { kUs1976, kTable };
+  /// Outside the model's altitude range: hold the edge value, or fail.
+  enum class AltitudePolicy { kClamp, kError };
+  Model model = Model::kUs1976;  ///< "us1976" or "table"
+  std::string file;              ///< model "table": the CSV file, as written
+  /// Model "table": the CSV named by "file" (columns altitude_m, temperature_K,
+  /// pressure_Pa, density_kg_m3), read and checked when the config is parsed.
+  std::optional<AtmosphereTableData> table;
+  AltitudePolicy altitude_policy = AltitudePolicy::kClamp;  ///< "clamp" or "error"
   std::optional<double> vacuum_above_m;   ///< [m] vacuum above this altitude (model/vacuum_above_atmosphere.h)
-};
-
-struct WindConfig {
-  std::string model = "none";  ///< "none", "constant" or "profile"
-  Eigen::Vector3d constant_ned_m_s = Eigen::Vector3d::Zero();  ///< [m/s] model "constant"
-  std::string file;             ///< model "profile": CSV file
-  std::string altitude_column = "altitude_m";
-  std::string north_column = "v_north_m_s";
-  std::string east_column = "v_east_m_s";
-  double altitude_scale_m = 1.0;  ///< [m per file unit] e.g. 1000 for an altitude column in km
-  double scale = 1.0;           ///< [-] multiplies the profile
-  std::optional<WindPerturbationConfig> perturbation;  ///< model "profile": sim/config/wind_config.h
-  /// Along altitude (model/table.h): "cubic" is C1, so the right-hand side has
-  /// no kink at the profile's breakpoints (README Performance).
-  TableInterpolation interpolation = TableInterpolation::kLinear;
 };
 
 struct ConstantAeroConfig {
@@ -106,7 +102,8 @@ struct VehicleConfig {
   double mass_kg = 1.0;
   double Ixx = 1, Iyy = 1, Izz = 1, Ixy = 0, Ixz = 0, Iyz = 0;  ///< [kg m^2]
   Eigen::Vector3d cm_body_m = Eigen::Vector3d::Zero();  ///< [m] CM w.r.t. the body reference point
-  std::string aero_model = "none";  ///< "none", "constant" or "tabulated"
+  enum class AeroModel { kNone, kConstant, kTabulated };
+  AeroModel aero_model = AeroModel::kNone;  ///< "none", "constant" or "tabulated"
   ConstantAeroConfig aero;
   TabulatedAeroConfig tabulated_aero;  ///< aero_model "tabulated"
   /// When present, mass, CM and inertia come from the stages' tables (the
@@ -119,7 +116,9 @@ struct InitialConditions {
   Eigen::Vector3d velocity_ned_m_s = Eigen::Vector3d::Zero();   ///< Earth-relative, NED axes
   Eigen::Vector3d euler_ned_rad = Eigen::Vector3d::Zero();      ///< roll, pitch, yaw (3-2-1) w.r.t. NED
   Eigen::Vector3d omega_body_rad_s = Eigen::Vector3d::Zero();   ///< body axes
-  std::string omega_relative_to = "eci";                        ///< "eci" or "ecef"
+  /// The frame omega_body_rad_s is measured against ("eci" or "ecef").
+  enum class OmegaFrame { kEci, kEcef };
+  OmegaFrame omega_relative_to = OmegaFrame::kEci;
   /// [rad] mission only (dispersion): roll, pitch, yaw (3-2-1) of the body
   /// w.r.t. the pad attitude the mission derives from its guidance (6-DOF;
   /// the point mass has no attitude state and ignores both offsets)

@@ -18,7 +18,7 @@ SixDofSystem::SixDofSystem(const SimConfig& config)
   const VehicleConfig& v = config.vehicle;
   inertia_.inertia_kg_m2 = inertia_tensor(v.Ixx, v.Iyy, v.Izz, v.Ixy, v.Ixz, v.Iyz);
   inertia_.inverse_inertia_1_kg_m2 = inertia_.inertia_kg_m2.inverse();
-  if (v.aero_model == "constant") {
+  if (v.aero_model == VehicleConfig::AeroModel::kConstant) {
     ConstantAeroParameters p;
     const ConstantAeroConfig& a = v.aero;
     p.reference_area_m2 = a.reference_area_m2;
@@ -29,7 +29,7 @@ SixDofSystem::SixDofSystem(const SimConfig& config)
     p.Clp = a.Clp; p.Clr = a.Clr; p.Cmq = a.Cmq; p.Cnp = a.Cnp; p.Cnr = a.Cnr;
     p.mrc_body_m = a.mrc_body_m;
     aero_.emplace(p);
-  } else if (v.aero_model == "tabulated") {
+  } else if (v.aero_model == VehicleConfig::AeroModel::kTabulated) {
     tabulated_aero_.emplace(v.tabulated_aero.parameters);
   }
   events_ = {EventSpec{"ground_impact", EventDirection::kFalling},
@@ -201,7 +201,7 @@ std::vector<double> SixDofSystem::initial_state() const {
       dcm_from_euler321(ic.euler_ned_rad.x(), ic.euler_ned_rad.y(), ic.euler_ned_rad.z());
   const Eigen::Matrix3d C_eci_to_body = C_ned_to_body * C_eci_to_ned;
   Eigen::Vector3d omega_body = ic.omega_body_rad_s;
-  if (ic.omega_relative_to == "ecef") omega_body += C_eci_to_body * omega_earth_eci_;
+  if (ic.omega_relative_to == InitialConditions::OmegaFrame::kEcef) omega_body += C_eci_to_body * omega_earth_eci_;
 
   rigid_.position_eci.vec<3>(ys) = r_eci;
   rigid_.velocity_eci.vec<3>(ys) = v_eci;
