@@ -140,6 +140,7 @@ target_compile_definitions(rlvsim_io PUBLIC ${HDF5_DEFINITIONS})
 # config    : the JSON sections parsed into immutable config structs
 # core      : what every flying system shares (environment, signals, rigid-body blocks)
 # generic   : the generic staged 6-DOF vehicle of the NESC cases
+# daveml    : a vehicle assembled from DAVE-ML (AIAA S-119) models
 # mission   : the WBRV mission, 6-DOF and point mass
 # run       : a job: config -> system -> integrator -> recorder -> file
 # campaign  : Monte Carlo dispersions, campaigns and their driver
@@ -147,8 +148,9 @@ target_compile_definitions(rlvsim_io PUBLIC ${HDF5_DEFINITIONS})
 rlvsim_layer(rlvsim_sim_config sim/config rlvsim_io rlvsim_model rlvsim_solvers)
 rlvsim_layer(rlvsim_sim_core sim/core rlvsim_sim_config)
 rlvsim_layer(rlvsim_sim_generic sim/generic rlvsim_sim_core)
+rlvsim_layer(rlvsim_sim_daveml sim/daveml rlvsim_sim_core)
 rlvsim_layer(rlvsim_sim_mission sim/mission rlvsim_sim_core)
-rlvsim_layer(rlvsim_sim_run sim/run rlvsim_sim_mission rlvsim_sim_generic rlvsim_generated)
+rlvsim_layer(rlvsim_sim_run sim/run rlvsim_sim_mission rlvsim_sim_generic rlvsim_sim_daveml rlvsim_generated)
 rlvsim_layer(rlvsim_sim_campaign sim/campaign rlvsim_sim_run)
 rlvsim_layer(rlvsim_sim_reference sim/reference rlvsim_sim_mission rlvsim_generated NLopt::nlopt_cxx)
 add_library(rlvsim_sim INTERFACE)
