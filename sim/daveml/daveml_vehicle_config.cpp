@@ -104,16 +104,22 @@ DavemlMassProperties parse_mass(const ConfigNode& n) {
   return p;
 }
 
+/// "<model>.<varID>" at JSON path `path`.
+DavemlVarRef dotted_ref(const std::string& name, const std::string& path) {
+  const auto dot = name.find('.');
+  if (dot == std::string::npos) throw ConfigError(path, "expected \"<model>.<varID>\", got \"" + name + "\"");
+  return DavemlVarRef{name.substr(0, dot), name.substr(dot + 1), path};
+}
+
 DavemlTrimConfig parse_trim(const ConfigNode& n) {
-  n.expect_only({"controls"});
+  n.expect_only({"controls", "hold"});
   DavemlTrimConfig t;
   const std::vector<std::string> names = n.string_array("controls");
   if (names.size() != 2) throw ConfigError(n.path() + "/controls", "expected two \"<model>.<varID>\" names");
-  for (std::size_t i = 0; i < 2; ++i) {
-    const auto dot = names[i].find('.');
-    const std::string path = n.path() + "/controls/" + std::to_string(i);
-    if (dot == std::string::npos) throw ConfigError(path, "expected \"<model>.<varID>\", got \"" + names[i] + "\"");
-    t.controls[i] = DavemlVarRef{names[i].substr(0, dot), names[i].substr(dot + 1), path};
+  for (std::size_t i = 0; i < 2; ++i) t.controls[i] = dotted_ref(names[i], n.path() + "/controls/" + std::to_string(i));
+  if (n.has("hold")) {
+    const ConfigNode hold = n.object("hold");
+    for (const auto& key : hold.keys()) t.hold.emplace_back(dotted_ref(key, hold.path() + "/" + key), hold.number(key));
   }
   return t;
 }

@@ -32,7 +32,9 @@
 //     "trim" (optional): {"controls": ["<model>.<varID>", "<model>.<varID>"]}:
 //       the two constant inputs and the initial pitch angle are solved for
 //       zero airspeed rate, zero altitude acceleration and zero pitch
-//       acceleration at t = 0 (wings level, the initial velocity kept).
+//       acceleration at t = 0 (wings level, the initial velocity kept);
+//       "hold": {"<model>.<varID>": value, ...} sets wired inputs to a
+//       value while trimming only (the autopilot engages after the trim).
 // Units: the unit of a model variable is the file's (units="ft_s"), converted
 // at the boundary through the table of daveml_unit_factor(); "unit" on a
 // signal source overrides the file's. Every error is a ConfigError naming
@@ -97,6 +99,8 @@ struct DavemlMassProperties {
 
 struct DavemlTrimConfig {
   std::array<DavemlVarRef, 2> controls;  ///< constant inputs solved for
+  /// Inputs held at a value while trimming only (e.g. the autopilot off).
+  std::vector<std::pair<DavemlVarRef, double>> hold;
 };
 
 struct DavemlVehicleConfig {

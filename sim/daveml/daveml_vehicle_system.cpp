@@ -320,13 +320,18 @@ void DavemlVehicleSystem::trim() {
   // after a step, the step overshot and is halved; at the initial guess, the
   // control is held there and gives up its residual (control 0 the airspeed
   // rate, control 1 the altitude acceleration), so the others are still solved.
-  Binding* controls[2] = {nullptr, nullptr};
-  for (int k = 0; k < 2; ++k) {
-    const Ref r = resolve(config_.trim->controls[k]);
-    for (Binding& b : models_[r.model].bindings) {
-      if (b.input == r.variable && b.kind == DavemlInputSource::Kind::kConstant) controls[k] = &b;
+  Binding* controls[2] = {&binding_of(config_.trim->controls[0]), &binding_of(config_.trim->controls[1])};
+  for (Binding* c : controls) {
+    if (c->kind != DavemlInputSource::Kind::kConstant) {
+      throw ConfigError(config_.trim->controls[c == controls[0] ? 0 : 1].path, "not an input wired to a \"value\"");
     }
-    if (!controls[k]) throw ConfigError(config_.trim->controls[k].path, "not an input wired to a \"value\"");
+  }
+  std::vector<std::pair<Binding*, Binding>> held;  // the binding and what it was
+  for (const auto& [ref, value] : config_.trim->hold) {
+    Binding& b = binding_of(ref);
+    held.emplace_back(&b, b);
+    b.kind = DavemlInputSource::Kind::kConstant;
+    b.value = value;
   }
   auto residual = [&](const Eigen::Vector3d& x) {
     controls[0]->value = x[0];
@@ -377,6 +382,15 @@ void DavemlVehicleSystem::trim() {
   trim_.pitch_rad = pitch_rad_ = x[2];
   trim_.residual = active_residual();
   trim_.saturated = active.size() < 3;
+  for (auto& [b, was] : held) *b = was;
+}
+
+DavemlVehicleSystem::Binding& DavemlVehicleSystem::binding_of(const DavemlVarRef& ref) {
+  const Ref r = resolve(ref);
+  for (Binding& b : models_[r.model].bindings) {
+    if (b.input == r.variable) return b;
+  }
+  throw ConfigError(ref.path, "\"" + ref.var + "\" is not a wired input of model \"" + ref.model + "\"");
 }
 
 double DavemlVehicleSystem::model_value(double t, std::span<const double> y, const std::string& model,

@@ -117,6 +117,8 @@ class DavemlVehicleSystem : public RecordableSystem {
   /// [rad/s] rotation of the NED frame w.r.t. the Earth at the initial position and velocity, NED axes.
   Eigen::Vector3d transport_rate_ned(const InitialConditions& ic) const;
   void trim();
+  /// The binding of a wired input (ConfigError naming ref.path otherwise).
+  Binding& binding_of(const DavemlVarRef& ref);
   Eigen::Vector3d trim_residual(double pitch_rad) const;
 
   DavemlVehicleConfig config_;

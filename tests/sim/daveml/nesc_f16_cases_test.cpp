@@ -12,7 +12,9 @@
 // sim_04 starts with V_N = V_E = 400.0103 ft/s where sim_05 starts at
 // 400.0000 (their trims differ by 0.01 ft/s), and the rest follows from it
 // (named constants below, each with its reason). The configs are
-// validation/nesc/atmos_NN_f16.json.
+// validation/nesc/atmos_NN_f16.json. Cases 11 and 12 must lie inside the
+// cluster; the autopilot cases 13.1, 13.2 and 15 are flown and their
+// distances reported (their open difference: docs/validation.md).
 
 #include <doctest/doctest.h>
 
@@ -67,19 +69,23 @@ struct F16Case {
   const char* id;      ///< file tag: Atmos_<id>_sim_04.csv
   const char* config;  ///< validation/nesc/<config>
   const char* folder;
-  double times[7];     ///< comparison times [s]
+  std::vector<double> times;  ///< comparison times [s]
+  bool in_cluster;             ///< whether the test requires the cluster
 };
 
 const F16Case kCases[] = {
-    {"11", "atmos_11_f16.json", "Atmos_11_TrimCheckSubsonicF16", {0, 30, 60, 90, 120, 150, 180}},
-    {"12", "atmos_12_f16.json", "Atmos_12_TrimCheckSupersonicF16", {0, 30, 60, 90, 120, 150, 180}},
+    {"11", "atmos_11_f16.json", "Atmos_11_TrimCheckSubsonicF16", {0, 30, 60, 90, 120, 150, 180}, true},
+    {"12", "atmos_12_f16.json", "Atmos_12_TrimCheckSupersonicF16", {0, 30, 60, 90, 120, 150, 180}, true},
+    {"13p1", "atmos_13p1_f16.json", "Atmos_13p1_SubsonicAltitudeChangeF16", {0, 5, 7.5, 10, 12.5, 15, 20}, false},
+    {"13p2", "atmos_13p2_f16.json", "Atmos_13p2_SubsonicAirspeedChangeF16", {0, 5, 7.5, 10, 12.5, 15, 20}, false},
+    {"15", "atmos_15_f16.json", "Atmos_15_CircleNorthPole", {0, 30, 60, 90, 120, 150, 180}, false},
 };
 
 /// Keeps the flight signals at the comparison times (the output grid holds them).
 class Sampler : public rlvsim::OutputSink {
  public:
-  Sampler(const DavemlVehicleSystem& system, const double* times, std::size_t n)
-      : system_(system), times_(times, times + n), rows_(n) {}
+  Sampler(const DavemlVehicleSystem& system, std::vector<double> times)
+      : system_(system), times_(std::move(times)), rows_(times_.size()) {}
   void on_output(double t, std::span<const double> y) override {
     for (std::size_t k = 0; k < times_.size(); ++k) {
       if (std::abs(t - times_[k]) < 1e-9) rows_[k] = system_.flight_signals(t, y);
@@ -96,45 +102,64 @@ class Sampler : public rlvsim::OutputSink {
 
 double wrap(double d, bool angle) { return angle ? std::remainder(d, 360.0) : d; }
 
+/// Flies case c and compares it with the sim_04/sim_05 interval at c.times;
+/// with `check` every quantity must lie within its floor of the interval,
+/// without it the distances are only reported.
+void fly_and_compare(const F16Case& c, bool check) {
+  const std::string dir = std::string(RLVSIM_SHARED_DIR) + "/validation/nesc/" + c.folder + "/Atmos_" + c.id;
+  RLVSIM_SKIP_WITHOUT_SHARED(dir + "_sim_04.csv");
+  RLVSIM_SKIP_WITHOUT_SHARED(dir + "_sim_05.csv");
+  const rlvsim::NescReference sim04(dir + "_sim_04.csv"), sim05(dir + "_sim_05.csv");
+  const auto config = rlvsim::load_daveml_vehicle_file(std::string(RLVSIM_SOURCE_DIR) + "/validation/nesc/" + c.config);
+  DavemlVehicleSystem system(config);
+  INFO("trim: controls " << system.trim_result().control[0] << ", " << system.trim_result().control[1] << ", pitch "
+                         << system.trim_result().pitch_rad / kDeg << " deg, residual " << system.trim_result().residual);
+  CHECK(system.trim_result().residual < 1e-9);
+  std::vector<double> y = system.initial_state();
+  Sampler sampler(system, c.times);
+  const rlvsim::RunResult r =
+      rlvsim::make_integrator(config.sim.solver)->integrate(system, 0.0, y, config.sim.stop.time_s, sampler);
+  REQUIRE_MESSAGE(r.success, r.message);
+  std::ostringstream worst;
+  worst << "case " << c.id << ": worst distance outside the sim_04/sim_05 interval (and |ours - sim_04|):";
+  for (const Quantity& q : kQuantities) {
+    double worst_out = 0.0, worst_diff = 0.0, worst_t = 0.0;
+    for (std::size_t k = 0; k < c.times.size(); ++k) {
+      const double t = c.times[k];
+      const double ours = q.value(sampler.rows()[k]);
+      const double a = sim04.at(q.column, t);
+      const double b = a + wrap(sim05.at(q.column, t) - a, q.angle);
+      const double mid = 0.5 * (a + b), half = 0.5 * std::abs(a - b);
+      const double out = std::max(0.0, std::abs(wrap(ours - mid, q.angle)) - half);
+      INFO(std::string(q.column) << " at t = " << t << " s: ours " << ours << ", sim_04 " << a << ", sim_05 " << b);
+      if (check) CHECK(out <= q.floor);
+      if (out >= worst_out) {
+        worst_out = out;
+        worst_t = t;
+      }
+      worst_diff = std::max(worst_diff, std::abs(wrap(ours - a, q.angle)));
+    }
+    worst << "\n  " << q.column << " " << worst_out << " (t = " << worst_t << " s), vs sim_04 " << worst_diff;
+  }
+  MESSAGE(worst.str());
+}
+
 }  // namespace
 
-TEST_CASE("the DAVE-ML F-16 flies NESC cases 11 and 12 inside the sim_04/sim_05 cluster") {
+TEST_CASE("the DAVE-ML F-16 flies the 180 s trim cases 11 and 12 inside the sim_04/sim_05 cluster") {
   for (const F16Case& c : kCases) {
-    SUBCASE((std::string("case ") + c.id).c_str()) {
-      const std::string dir = std::string(RLVSIM_SHARED_DIR) + "/validation/nesc/" + c.folder + "/Atmos_" + c.id;
-      RLVSIM_SKIP_WITHOUT_SHARED(dir + "_sim_04.csv");
-      RLVSIM_SKIP_WITHOUT_SHARED(dir + "_sim_05.csv");
-      const rlvsim::NescReference sim04(dir + "_sim_04.csv"), sim05(dir + "_sim_05.csv");
-      const auto config =
-          rlvsim::load_daveml_vehicle_file(std::string(RLVSIM_SOURCE_DIR) + "/validation/nesc/" + c.config);
-      DavemlVehicleSystem system(config);
-      INFO("trim: controls " << system.trim_result().control[0] << ", " << system.trim_result().control[1]
-                             << ", pitch " << system.trim_result().pitch_rad / kDeg << " deg, residual "
-                             << system.trim_result().residual);
-      std::vector<double> y = system.initial_state();
-      Sampler sampler(system, c.times, std::size(c.times));
-      const rlvsim::RunResult r =
-          rlvsim::make_integrator(config.sim.solver)->integrate(system, 0.0, y, config.sim.stop.time_s, sampler);
-      REQUIRE_MESSAGE(r.success, r.message);
-      std::ostringstream worst;
-      worst << "case " << c.id << ": worst distance outside the sim_04/sim_05 interval (and |ours - sim_04|):";
-      for (const Quantity& q : kQuantities) {
-        double worst_out = 0.0, worst_diff = 0.0, worst_t = 0.0;
-        for (std::size_t k = 0; k < std::size(c.times); ++k) {
-          const double t = c.times[k];
-          const double ours = q.value(sampler.rows()[k]);
-          const double a = sim04.at(q.column, t);
-          const double b = a + wrap(sim05.at(q.column, t) - a, q.angle);
-          const double mid = 0.5 * (a + b), half = 0.5 * std::abs(a - b);
-          const double out = std::max(0.0, std::abs(wrap(ours - mid, q.angle)) - half);
-          INFO(std::string(q.column) << " at t = " << t << " s: ours " << ours << ", sim_04 " << a << ", sim_05 " << b);
-          CHECK(out <= q.floor);
-          if (out >= worst_out) { worst_out = out; worst_t = t; }
-          worst_diff = std::max(worst_diff, std::abs(wrap(ours - a, q.angle)));
-        }
-        worst << "\n  " << q.column << " " << worst_out << " (t = " << worst_t << " s), vs sim_04 " << worst_diff;
-      }
-      MESSAGE(worst.str());
-    }
+    if (!c.in_cluster) continue;
+    SUBCASE((std::string("case ") + c.id).c_str()) { fly_and_compare(c, true); }
+  }
+}
+
+// The autopilot cases fly from configs alone (no case-specific code) and
+// trim to the same accuracy; they do not yet lie inside the cluster (the
+// distances are reported; docs/validation.md records them), so only the run
+// and the trim are checked here.
+TEST_CASE("the DAVE-ML F-16 flies the autopilot cases 13.1, 13.2 and 15 from their configs") {
+  for (const F16Case& c : kCases) {
+    if (c.in_cluster) continue;
+    SUBCASE((std::string("case ") + c.id).c_str()) { fly_and_compare(c, false); }
   }
 }
