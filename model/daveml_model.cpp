@@ -76,77 +76,45 @@ DavemlError::DavemlError(std::string source, int line, std::string element, std:
       problem_(std::move(problem)) {}
 
 std::string_view math_op_name(MathOp op) {
-  switch (op) {
-    case MathOp::kNumber:
-      return "cn";
-    case MathOp::kVariable:
-      return "ci";
-    case MathOp::kPlus:
-      return "plus";
-    case MathOp::kMinus:
-      return "minus";
-    case MathOp::kTimes:
-      return "times";
-    case MathOp::kDivide:
-      return "divide";
-    case MathOp::kPower:
-      return "power";
-    case MathOp::kAbs:
-      return "abs";
-    case MathOp::kSqrt:
-      return "root";
-    case MathOp::kExp:
-      return "exp";
-    case MathOp::kLn:
-      return "ln";
-    case MathOp::kLog10:
-      return "log";
-    case MathOp::kFloor:
-      return "floor";
-    case MathOp::kCeiling:
-      return "ceiling";
-    case MathOp::kSin:
-      return "sin";
-    case MathOp::kCos:
-      return "cos";
-    case MathOp::kTan:
-      return "tan";
-    case MathOp::kArcsin:
-      return "arcsin";
-    case MathOp::kArccos:
-      return "arccos";
-    case MathOp::kArctan:
-      return "arctan";
-    case MathOp::kAtan2:
-      return "atan2";
-    case MathOp::kMin:
-      return "min";
-    case MathOp::kMax:
-      return "max";
-    case MathOp::kEq:
-      return "eq";
-    case MathOp::kNeq:
-      return "neq";
-    case MathOp::kLt:
-      return "lt";
-    case MathOp::kLeq:
-      return "leq";
-    case MathOp::kGt:
-      return "gt";
-    case MathOp::kGeq:
-      return "geq";
-    case MathOp::kAnd:
-      return "and";
-    case MathOp::kOr:
-      return "or";
-    case MathOp::kXor:
-      return "xor";
-    case MathOp::kNot:
-      return "not";
-    case MathOp::kPiecewise:
-      return "piecewise";
-  }
-  return "unknown";
+  // Indexed by the enumerator, in MathOp's declaration order.
+  static constexpr std::string_view kNames[] = {
+      "cn",
+      "ci",
+      "plus",
+      "minus",
+      "times",
+      "divide",
+      "power",
+      "abs",
+      "root",
+      "exp",
+      "ln",
+      "log",
+      "floor",
+      "ceiling",
+      "sin",
+      "cos",
+      "tan",
+      "arcsin",
+      "arccos",
+      "arctan",
+      "atan2",
+      "min",
+      "max",
+      "eq",
+      "neq",
+      "lt",
+      "leq",
+      "gt",
+      "geq",
+      "and",
+      "or",
+      "xor",
+      "not",
+      "piecewise"};
+  static_assert(std::size(kNames) == static_cast<std::size_t>(MathOp::kPiecewise) + 1);
+  const auto i = static_cast<std::size_t>(op);
+  return i < std::size(kNames) ? kNames[i] : std::string_view("unknown");
 }
 
 // ---- Compilation ----------------------------------------------------------------

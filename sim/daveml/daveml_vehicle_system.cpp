@@ -339,7 +339,7 @@ void DavemlVehicleSystem::trim() {
     return trim_residual(x[2]);
   };
   constexpr double kPerturbation = 1e-6;  // unknowns are O(0.1) in model units and radians
-  constexpr double kTolerance = 1e-10;    // [m/s^2], [rad/s^2]: far below any drift a 180 s run can show
+  constexpr double kTolerance = 1e-10;    // [m/s^2], [rad/s^2]: 1e-10 m/s^2 moves the altitude 1.6e-6 m in 180 s
   constexpr double kSaturated = 1e-12;    // |column|: the control moves nothing
   Eigen::Vector3d x(controls[0]->value, controls[1]->value, pitch_rad_);
   Eigen::Vector3d x_previous = x;

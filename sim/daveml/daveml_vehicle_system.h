@@ -57,19 +57,24 @@ class DavemlVehicleSystem : public RecordableSystem {
   /// trims if the config asks for it.
   explicit DavemlVehicleSystem(const DavemlVehicleConfig& config);
 
-  std::size_t size() const override { return layout_.size(); }
-  RhsStatus rhs(double t, std::span<const double> y, std::span<double> ydot) const override;
-  std::vector<double> absolute_tolerances() const override { return layout_.absolute_tolerances(); }
-  const std::vector<EventSpec>& events() const override { return events_; }
-  bool event_enabled(std::size_t) const override { return config_.sim.stop.ground_altitude_m.has_value(); }
-  void event_functions(double t, std::span<const double> y, std::span<double> g) const override;
-  EventAction handle_event(std::size_t, double, std::span<double>) override { return EventAction::kStop; }
-  std::vector<double> discontinuity_times() const override;
-
+  // RecordableSystem: the core signals of sim/core/core_signals.h.
   std::vector<double> initial_state() const override;
   const StateLayout& layout() const override { return layout_; }
   std::vector<SignalSpec> signal_specs() const override;
   void signal_row(double t, std::span<const double> y, std::span<double> row) const override;
+
+  // OdeSystem.
+  std::size_t size() const override { return layout_.size(); }
+  /// The documented evaluation order; kFatal on a non-finite derivative.
+  RhsStatus rhs(double t, std::span<const double> y, std::span<double> ydot) const override;
+  /// The schedule times of every input, sorted, each once.
+  std::vector<double> discontinuity_times() const override;
+  std::vector<double> absolute_tolerances() const override { return layout_.absolute_tolerances(); }
+  /// "ground_impact" (altitude - stop.ground_altitude_m, falling: stop), if configured.
+  const std::vector<EventSpec>& events() const override { return events_; }
+  bool event_enabled(std::size_t) const override { return config_.sim.stop.ground_altitude_m.has_value(); }
+  void event_functions(double t, std::span<const double> y, std::span<double> g) const override;
+  EventAction handle_event(std::size_t, double, std::span<double>) override { return EventAction::kStop; }
 
   /// Every flight signal at (t, y) (loads included).
   FlightSignals flight_signals(double t, std::span<const double> y) const;
