@@ -43,7 +43,7 @@ TEST_CASE("the unit table converts the F-16 files' units exactly") {
 }
 
 TEST_CASE("every wiring mistake of a DAVE-ML vehicle names its JSON path") {
-  RLVSIM_SKIP_WITHOUT_SHARED(kDir + "/../../../shared/validation/nesc/All_models/F16_package/F16_S119_source/F16_aero.dml");
+  RLVSIM_SKIP_WITHOUT_SHARED(std::string(RLVSIM_SHARED_DIR) + "/validation/nesc/All_models/F16_package/F16_S119_source/F16_aero.dml");
   CHECK(error_of(base_config()).empty());
   SUBCASE("an unknown simulation signal") {
     auto j = base_config();
