@@ -250,6 +250,7 @@ class DavemlModel::Compiler {
       step.kind = StepKind::kCalculation;
       step.index = m_.nodes_.size();
       m_.nodes_.emplace_back();
+      current_variable_ = v;
       compile_node(*var.calculation, step.index);
     } else if (function_of_[v] != kNone) {
       step.kind = StepKind::kLookup;
@@ -275,6 +276,10 @@ class DavemlModel::Compiler {
     node.has_otherwise = math.has_otherwise;
     node.number = math.number;
     if (math.op == MathOp::kVariable) node.variable = variable_index(math.variable, math.line, "ci");
+    if (math.op == MathOp::kLt || math.op == MathOp::kLeq || math.op == MathOp::kGt || math.op == MathOp::kGeq) {
+      m_.relations_.push_back(Relation{current_variable_, math.line});
+      m_.relation_nodes_.push_back(at);
+    }
     if (math.op == MathOp::kPiecewise && !math.has_otherwise && math.args.size() % 2 != 0) {
       fail(math.line, name, "expected value and condition pairs");
     }
@@ -353,6 +358,7 @@ class DavemlModel::Compiler {
 
   DavemlModel& m_;
   const DavemlDescription& d_;
+  std::size_t current_variable_ = 0;  ///< the variable whose calculation compile_node() is compiling
   std::vector<std::size_t> function_of_;  ///< per variable: the function defining it, or kNone
   std::vector<Mark> state_;
   std::vector<std::size_t> path_;
@@ -528,6 +534,13 @@ void DavemlModel::evaluate(std::span<double> values) const {
       }
     }
     v[step.variable] = limit(x, step.min_value, step.max_value);
+  }
+}
+
+void DavemlModel::relation_margins(std::span<const double> values, std::span<double> out) const {
+  for (std::size_t k = 0; k < relation_nodes_.size(); ++k) {
+    const Node& r = nodes_[relation_nodes_[k]];
+    out[k] = eval(nodes_[r.first], values.data()) - eval(nodes_[r.first + 1], values.data());
   }
 }
 

@@ -215,6 +215,19 @@ class DavemlModel {
   /// variable; values.size() == size() (std::invalid_argument otherwise).
   void evaluate(std::span<double> values) const;
 
+  /// An order relation (lt, leq, gt, geq) of the MathML: a place where a
+  /// piecewise condition, and with it the model's output, may switch, so a
+  /// simulation locates its crossings as events.
+  struct Relation {
+    std::size_t variable = 0;  ///< the variable whose calculation holds it
+    int line = 0;              ///< source line of the relation
+  };
+  const std::vector<Relation>& relations() const { return relations_; }
+  /// a - b for every relation "a op b", in relations() order, at values that
+  /// evaluate() filled: it changes sign where the relation switches.
+  /// out.size() == relations().size().
+  void relation_margins(std::span<const double> values, std::span<double> out) const;
+
  private:
   /// A compiled MathML node; the operands of a node are contiguous in nodes_.
   struct Node {
@@ -252,6 +265,8 @@ class DavemlModel {
   std::vector<Node> nodes_;
   std::vector<Lookup> lookups_;
   std::vector<Step> steps_;  ///< in dependency order, one per variable
+  std::vector<Relation> relations_;
+  std::vector<std::size_t> relation_nodes_;  ///< nodes_ index of each relation
 };
 
 }  // namespace rlvsim

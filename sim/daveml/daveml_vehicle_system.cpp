@@ -122,6 +122,10 @@ DavemlVehicleSystem::DavemlVehicleSystem(const DavemlVehicleConfig& config)
                                                    "\" has no initialValue in the file: wire it");
       }
     }
+    for (const DavemlModel::Relation& r : l.model->relations()) {
+      events_.push_back(EventSpec{mc.name + "." + l.model->variable(r.variable).var_id + "@" + std::to_string(r.line),
+                                  EventDirection::kEither});
+    }
     models_.push_back(std::move(l));
   }
   if (const auto& a = config.aero_coefficients) {
@@ -223,9 +227,15 @@ RhsStatus DavemlVehicleSystem::rhs(double t, std::span<const double> y, std::spa
 
 void DavemlVehicleSystem::event_functions(double t, std::span<const double> y, std::span<double> g) const {
   FlightSignals s;
-  read_rigid_body_state(rigid_, t, y, s);
-  environment_.evaluate(s, EulerAngles::kSkip);
+  Values v;
+  evaluate(t, y, s, v, {});
   g[0] = s.geodetic.altitude_m - config_.sim.stop.ground_altitude_m.value_or(0.0);
+  std::size_t next = 1;
+  for (std::size_t m = 0; m < models_.size(); ++m) {
+    const std::size_t n = models_[m].model->relations().size();
+    models_[m].model->relation_margins(v[m], g.subspan(next, n));
+    next += n;
+  }
 }
 
 std::vector<double> DavemlVehicleSystem::discontinuity_times() const {

@@ -34,9 +34,13 @@
 // curved Earth exactly as the run integrates it.
 //
 // Discontinuities: every schedule time is a discontinuity_times() entry (the
-// integrator stops and restarts there, as SUNDIALS' cvDisc_dns does).
-// DAVE-ML limits (minValue/maxValue, table holds) are continuous, so they
-// need no event. Events: "ground_impact" when stop.ground_altitude_m is set.
+// integrator stops and restarts there, as SUNDIALS' cvDisc_dns does). Every
+// order relation of the models' MathML (DavemlModel::relations(): the
+// conditions of piecewise switches, such as F16_prop.dml's afterburner
+// threshold) is an event whose crossing restarts the integrator, so no step
+// straddles a switch. DAVE-ML limits (minValue/maxValue, table holds) are
+// continuous and need none. "ground_impact" stops the run when
+// stop.ground_altitude_m is set.
 
 #include <memory>
 #include <vector>
@@ -70,11 +74,16 @@ class DavemlVehicleSystem : public RecordableSystem {
   /// The schedule times of every input, sorted, each once.
   std::vector<double> discontinuity_times() const override;
   std::vector<double> absolute_tolerances() const override { return layout_.absolute_tolerances(); }
-  /// "ground_impact" (altitude - stop.ground_altitude_m, falling: stop), if configured.
+  /// "ground_impact" (altitude - stop.ground_altitude_m, falling: stop), if
+  /// configured; then one "<model>.<varID>@<line>" per order relation of the
+  /// models (DavemlModel::relations(): g = a - b, either direction), whose
+  /// crossing switches a piecewise: the integrator restarts there.
   const std::vector<EventSpec>& events() const override { return events_; }
-  bool event_enabled(std::size_t) const override { return config_.sim.stop.ground_altitude_m.has_value(); }
+  bool event_enabled(std::size_t i) const override { return i > 0 || config_.sim.stop.ground_altitude_m.has_value(); }
   void event_functions(double t, std::span<const double> y, std::span<double> g) const override;
-  EventAction handle_event(std::size_t, double, std::span<double>) override { return EventAction::kStop; }
+  EventAction handle_event(std::size_t i, double, std::span<double>) override {
+    return i == 0 ? EventAction::kStop : EventAction::kResetState;
+  }
 
   /// Every flight signal at (t, y) (loads included).
   FlightSignals flight_signals(double t, std::span<const double> y) const;

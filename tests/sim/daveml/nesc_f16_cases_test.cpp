@@ -19,6 +19,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -71,14 +72,22 @@ struct F16Case {
   const char* folder;
   std::vector<double> times;  ///< comparison times [s]
   bool in_cluster;             ///< whether the test requires the cluster
+  /// A piecewise switch the run must locate as an event ("" for none).
+  const char* located_event = "";
 };
 
 const F16Case kCases[] = {
     {"11", "atmos_11_f16.json", "Atmos_11_TrimCheckSubsonicF16", {0, 30, 60, 90, 120, 150, 180}, true},
     {"12", "atmos_12_f16.json", "Atmos_12_TrimCheckSupersonicF16", {0, 30, 60, 90, 120, 150, 180}, true},
-    {"13p1", "atmos_13p1_f16.json", "Atmos_13p1_SubsonicAltitudeChangeF16", {0, 5, 7.5, 10, 12.5, 15, 20}, false},
+        // The autopilot's climb command takes the power lever past MIL (50 pct):
+    // F16_prop.dml's "PWR < MIL_PWR" (line 139) switches the thrust law.
+    {"13p1", "atmos_13p1_f16.json", "Atmos_13p1_SubsonicAltitudeChangeF16", {0, 5, 7.5, 10, 12.5, 15, 20}, false,
+     "prop.FEX@139"},
     {"13p2", "atmos_13p2_f16.json", "Atmos_13p2_SubsonicAirspeedChangeF16", {0, 5, 7.5, 10, 12.5, 15, 20}, false},
-    {"15", "atmos_15_f16.json", "Atmos_15_CircleNorthPole", {0, 30, 60, 90, 120, 150, 180}, false},
+    // Circling the pole crosses the prime meridian: F16_gnc.dml's test
+    // "ownshipE_deg > 0" (line 374) switches its longitude-from-target formula.
+    {"15", "atmos_15_f16.json", "Atmos_15_CircleNorthPole", {0, 30, 60, 90, 120, 150, 180}, false,
+     "control.degEFromTgt@374"},
 };
 
 /// Keeps the flight signals at the comparison times (the output grid holds them).
@@ -91,20 +100,32 @@ class Sampler : public rlvsim::OutputSink {
       if (std::abs(t - times_[k]) < 1e-9) rows_[k] = system_.flight_signals(t, y);
     }
   }
-  void on_event(const std::string&, double, std::span<const double>) override {}
+  void on_event(const std::string& name, double t, std::span<const double>) override {
+    auto& [count, first] = events_[name];
+    if (count++ == 0) first = t;
+  }
+  /// "name: count (first at t s)" per located event.
+  std::string events() const {
+    std::ostringstream out;
+    for (const auto& [name, e] : events_) out << " " << name << ": " << e.first << " (first at t = " << e.second << " s)";
+    return out.str();
+  }
+  bool located(const std::string& name) const { return events_.count(name) != 0; }
   const std::vector<FlightSignals>& rows() const { return rows_; }
 
  private:
   const DavemlVehicleSystem& system_;
   std::vector<double> times_;
   std::vector<FlightSignals> rows_;
+  std::map<std::string, std::pair<int, double>> events_;  ///< count, first time
 };
 
 double wrap(double d, bool angle) { return angle ? std::remainder(d, 360.0) : d; }
 
 /// Flies case c and compares it with the sim_04/sim_05 interval at c.times;
 /// with `check` every quantity must lie within its floor of the interval,
-/// without it the distances are only reported.
+/// without it the distances are only reported. c.located_event must be among
+/// the events located.
 void fly_and_compare(const F16Case& c, bool check) {
   const std::string dir = std::string(RLVSIM_SHARED_DIR) + "/validation/nesc/" + c.folder + "/Atmos_" + c.id;
   RLVSIM_SKIP_WITHOUT_SHARED(dir + "_sim_04.csv");
@@ -120,6 +141,10 @@ void fly_and_compare(const F16Case& c, bool check) {
   const rlvsim::RunResult r =
       rlvsim::make_integrator(config.sim.solver)->integrate(system, 0.0, y, config.sim.stop.time_s, sampler);
   REQUIRE_MESSAGE(r.success, r.message);
+  if (c.located_event[0] != '\0') {
+    INFO("events:" << sampler.events());
+    CHECK(sampler.located(c.located_event));
+  }
   std::ostringstream worst;
   worst << "case " << c.id << ": worst distance outside the sim_04/sim_05 interval (and |ours - sim_04|):";
   for (const Quantity& q : kQuantities) {
@@ -141,7 +166,7 @@ void fly_and_compare(const F16Case& c, bool check) {
     }
     worst << "\n  " << q.column << " " << worst_out << " (t = " << worst_t << " s), vs sim_04 " << worst_diff;
   }
-  MESSAGE(worst.str());
+  MESSAGE(worst.str() << "\n  events:" << sampler.events());
 }
 
 }  // namespace
