@@ -1,67 +1,52 @@
 #include "sim/mission/mission_events.h"
 
+#include <string>
+
 namespace rlvsim {
 
-namespace {
-constexpr double kTouchdownMarginInRise_m = 1.0;  ///< [m] see the touch-down guard
-}  // namespace
-
-std::vector<EventSpec> mission_event_specs_with_switches() {
-  std::vector<EventSpec> e = mission_event_specs();
-  e.push_back({"liftoff_aero_switch", EventDirection::kRising});
-  e.push_back({"bank_reversal", EventDirection::kFalling});
+std::vector<EventSpec> mission_event_specs() {
+  std::vector<EventSpec> e;
+  for (const MissionEventRecord& r : kMissionEvents) e.push_back({std::string(r.name), r.direction});
   return e;
 }
 
-void mission_event_functions(const MissionEventModels& m, const MissionMode& mode, double t, const MissionSignals& s,
+void mission_event_functions(const MissionModels& m, const MissionMode& mode, double t, const MissionSignals& s,
                              std::span<double> g) {
-  const FlightSignals& f = s.flight;
-  const MissionConfig& mission = *m.config.mission;
-  const auto set = [&](MissionEvent e, double v) { g[static_cast<std::size_t>(e)] = v; };
-  set(MissionEvent::kLiftoff, s.motor.F_thrust_body_N.x() - s.weight_N);
-  set(MissionEvent::kEndOfVerticalRise,
-      m.ascent_guidance.g_end_of_vertical_rise(s.time_since_liftoff_s, f.geodetic.altitude_m));
-  set(MissionEvent::kBurnout, m.motor.g_burnout(t));
-  set(MissionEvent::kSeparation, f.air.dynamic_pressure_Pa - mission.separation_dynamic_pressure_Pa);
-  set(MissionEvent::kApogee, -f.v_ned.z());
-  set(MissionEvent::kAeroHandover, m.allocation.g_aero_handover(f.air.dynamic_pressure_Pa));
-  const auto& ca = mission.gnc.control_allocation;
-  set(MissionEvent::kMach3, f.air.mach - ca.speed_brake_mach_max);
-  set(MissionEvent::kMach1p2, f.air.mach - ca.speed_brake_mach_min);
-  set(MissionEvent::kRudderEnable, f.air.alpha_rad - ca.rudder_alpha_max_rad);
-  // Touch down. During the vertical rise the guard sits 1 m below the ground:
-  // just after lift-off the vehicle may sink by round-off (the pad's held-down
-  // motion ends with thrust = weight, not with a climb), which must not end
-  // the run; a failed ascent still ends there.
-  const double ground_m = m.config.stop.ground_altitude_m.value_or(0.0);
-  set(MissionEvent::kTouchdown,
-      f.geodetic.altitude_m - ground_m + (mode.phase == MissionPhase::kVerticalRise ? kTouchdownMarginInRise_m : 0.0));
-  set(MissionEvent::kBoosterImpact, s.booster_altitude_m);
-  g[kLiftoffAeroSwitchEvent] =
-      m.liftoff_aero.switch_g(s.time_since_liftoff_s, f.geodetic.altitude_m - m.pad_altitude_m);
-  // From the heading error the evaluation's guidance command already holds.
-  g[kBankReversalEvent] =
-      stack_attached(mode.phase)
-          ? 1.0
-          : m.descent_guidance.g_bank_reversal(s.descent_command, mode.bank_side, t, mode.last_bank_reversal_s);
+  const MissionEventInputs in{m, mode, t, s};
+  for (std::size_t i = 0; i < kMissionEventCount; ++i) g[i] = kMissionEvents[i].g(in);
 }
 
 bool mission_event_active(const MissionMode& mode, std::size_t i) {
-  if (i < kMissionEventCount) {
-    const auto e = static_cast<MissionEvent>(i);
-    if (e == MissionEvent::kBoosterImpact && mode.booster_impacted) return false;
-    if ((e == MissionEvent::kMach3 || e == MissionEvent::kMach1p2 || e == MissionEvent::kRudderEnable) &&
-        mode.control.effectors != ControlEffectors::kAerodynamic) {
-      return false;
-    }
-    return mission_event_enabled(e, mode.phase);
-  }
-  if (i == kLiftoffAeroSwitchEvent) {
-    return mode.ascent_aero == AscentAeroMode::kLiftoffNodal && mode.phase != MissionPhase::kOnPad &&
-           stack_attached(mode.phase);
-  }
-  if (i == kBankReversalEvent) return mode.phase == MissionPhase::kAeroDescent;
-  return false;
+  return i < kMissionEventCount && kMissionEvents[i].active(mode);
+}
+
+std::optional<MissionPhase> mission_next_phase(std::size_t i, const MissionMode& mode) {
+  if (!mission_event_active(mode, i)) return std::nullopt;
+  return kMissionEvents[i].next_phase;
+}
+
+namespace {
+
+/// The speed-brake window and the rudder's yaw from this instant's Mach and alpha.
+void set_control_flags(const MissionModels& m, const MissionSignals& s, MissionMode& mode) {
+  const auto& ca = m.mission.gnc.control_allocation;
+  const FlightSignals& f = s.flight;
+  mode.control.speed_brake = (f.air.mach > ca.speed_brake_mach_min && f.air.mach < ca.speed_brake_mach_max)
+                                 ? SpeedBrakeWindow::kOpen
+                                 : SpeedBrakeWindow::kClosed;
+  mode.control.rudder = f.air.alpha_rad < ca.rudder_alpha_max_rad ? RudderYaw::kEnabled : RudderYaw::kDisabled;
+}
+
+}  // namespace
+
+EventAction handle_mission_event(const MissionModels& m, std::size_t i, double t, std::span<double> y,
+                                 const MissionSignals& s, MissionMode& mode) {
+  const MissionEventRecord& r = kMissionEvents[i];
+  const std::optional<MissionPhase> next = mission_next_phase(i, mode);
+  if (r.change) r.change({m, mode, t, y, s});
+  if (next) mode.phase = *next;
+  if (r.sets_control_flags && mode.control.effectors == ControlEffectors::kAerodynamic) set_control_flags(m, s, mode);
+  return r.action;
 }
 
 }  // namespace rlvsim

@@ -13,45 +13,16 @@
 //   aero_descent --touchdown (altitude falls through 0)--> landed (stop)
 // Events recorded without a phase change: apogee, mach_3, mach_1_2
 // (speed-brake window), rudder_enable (alpha < 10 deg), booster_impact.
+// Each event, with the phases it is searched in and the phase it moves to, is
+// one record of sim/mission/mission_events.h.
 
-#include <array>
-#include <optional>
 #include <string_view>
-#include <vector>
-
-#include "solvers/ode_system.h"
 
 namespace rlvsim {
 
 enum class MissionPhase { kOnPad, kVerticalRise, kPitchProgram, kCoast, kExoAtmospheric, kAeroDescent, kLanded };
 
-enum class MissionEvent {
-  kLiftoff,
-  kEndOfVerticalRise,
-  kBurnout,
-  kSeparation,
-  kApogee,
-  kAeroHandover,
-  kMach3,
-  kMach1p2,
-  kRudderEnable,
-  kTouchdown,
-  kBoosterImpact,
-};
-inline constexpr std::size_t kMissionEventCount = 11;
-
 std::string_view to_string(MissionPhase phase);
-std::string_view to_string(MissionEvent event);
-
-/// Whether an event is searched for in a phase (booster impact also after
-/// separation, in every later phase, until it happened).
-bool mission_event_enabled(MissionEvent event, MissionPhase phase);
-
-/// The phase after `event` fires in `phase` (nullopt: no phase change).
-std::optional<MissionPhase> mission_next_phase(MissionEvent event, MissionPhase phase);
-
-/// The event specs of the MissionEvent values, in enum order (name and direction).
-std::vector<EventSpec> mission_event_specs();
 
 /// Phases in which the booster is attached (the stack flies).
 inline bool stack_attached(MissionPhase p) { return p <= MissionPhase::kCoast; }

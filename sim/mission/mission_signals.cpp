@@ -70,18 +70,16 @@ std::vector<SignalDef<MissionSignals>> mission_signal_defs(const std::vector<std
     };
     add({"phase", "1", 1, "mission phase index (sim/mission/mission_phases.h MissionPhase)"},
         [](const S& s, double* o) { o[0] = static_cast<double>(s.phase); }, kKinematic);
-    add({"downrange", "m", 1, "range from the launch point along the launch azimuth"},
-        [](const S& s, double* o) { o[0] = s.downrange_m; }, kKinematic);
-    add({"crossrange", "m", 1, "range right of the launch azimuth's great circle"},
-        [](const S& s, double* o) { o[0] = s.crossrange_m; }, kKinematic);
-    add({"flight_path_angle", "rad", 1, "of the Earth-relative velocity"},
-        [](const S& s, double* o) { o[0] = s.flight_path_angle_rad; }, kKinematic);
-    add({"bank_angle", "rad", 1, "roll of the wind axes about the air-relative velocity"},
-        [](const S& s, double* o) { o[0] = s.bank_angle_rad; }, kKinematic);
-    add({"q_alpha", "Pa rad", 1, "dynamic pressure times total angle of attack"},
-        [](const S& s, double* o) { o[0] = s.q_alpha_Pa_rad; }, kKinematic);
-    add({"heat_flux", "W/m^2", 1, "stagnation-point heat flux at the nose cap"},
-        [](const S& s, double* o) { o[0] = s.heat_flux_W_m2; }, kKinematic);
+    // A scalar of MissionSignals.
+    const auto add_scalar = [&](SignalSpec spec, double S::*member) {
+      add(spec, [member](const S& s, double* o) { o[0] = s.*member; }, kKinematic);
+    };
+    add_scalar({"downrange", "m", 1, "range from the launch point along the launch azimuth"}, &S::downrange_m);
+    add_scalar({"crossrange", "m", 1, "range right of the launch azimuth's great circle"}, &S::crossrange_m);
+    add_scalar({"flight_path_angle", "rad", 1, "of the Earth-relative velocity"}, &S::flight_path_angle_rad);
+    add_scalar({"bank_angle", "rad", 1, "roll of the wind axes about the air-relative velocity"}, &S::bank_angle_rad);
+    add_scalar({"q_alpha", "Pa rad", 1, "dynamic pressure times total angle of attack"}, &S::q_alpha_Pa_rad);
+    add_scalar({"heat_flux", "W/m^2", 1, "stagnation-point heat flux at the nose cap"}, &S::heat_flux_W_m2);
     add({"g_load_axial", "1", 1, "specific force along body x / g0"},
         [](const S& s, double* o) { o[0] = s.flight.specific_force_body.x() / kStandardGravity; });
     add({"g_load_normal", "1", 1, "specific force along -body z / g0"},

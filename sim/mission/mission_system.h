@@ -2,12 +2,11 @@
 // MissionSystem: the WBRV mission from lift-off to touch down in 6-DOF, with
 // every model of the paper's Figure 1 composed into one pure right-hand side.
 //
-// State layout (declared here, once, by name):
-//   position_eci, velocity_eci, q_eci_to_body, omega_body, mass   (rigid body)
-//   heat_load                                                     (model/heating.h)
-//   gyro_rate, gyro_rate_dot, nav_quaternion [, accel_lag]        (model/ins.h)
-//   actuator_<name> (position, rate) for every actuator           (model/actuator.h)
-//   booster_position_eci, booster_velocity_eci                    (the spent booster, 3-DOF)
+// The models, the state layout (rigid body, heat load, INS, actuators, the
+// spent booster) and the events are the mission's, written once for this
+// system and the point mass (sim/mission/mission_models.h,
+// sim/mission/mission_events.h); this system adds the rotational dynamics and
+// the control loop.
 //
 // Discrete state (MissionMode), changed only by event handlers: the phase
 // (sim/mission/mission_phases.h), the lift-off aero model, the control-sharing modes
@@ -42,59 +41,40 @@
 // mass, aero interference between the booster and the winged body beyond the
 // stack tables.
 
-#include <array>
+#include <memory>
 #include <optional>
 #include <vector>
 
-#include "model/actuator.h"
-#include "model/ascent_aero.h"
-#include "model/ascent_guidance.h"
-#include "model/autopilot.h"
-#include "model/control_allocation.h"
-#include "model/descent_guidance.h"
-#include "model/heating.h"
-#include "model/ins.h"
-#include "model/launch_frame.h"
-#include "model/mass_properties.h"
-#include "model/solid_motor.h"
-#include "model/winged_body_aero.h"
-#include "sim/core/core_signals.h"
-#include "sim/core/flight_environment.h"
-#include "sim/config/mission_config.h"
-#include "sim/mission/mission_loads.h"
-#include "sim/mission/mission_signals.h"
-#include "sim/mission/mission_phases.h"
+#include "sim/config/sim_config.h"
 #include "sim/core/recordable_system.h"
-#include "sim/core/rigid_body_blocks.h"
+#include "sim/mission/mission_events.h"
+#include "sim/mission/mission_models.h"
+#include "sim/mission/mission_signals.h"
 
 namespace rlvsim {
 
 
-class MissionSystem : public RecordableSystem {
+class MissionSystem : public MissionSystemBase {
  public:
   explicit MissionSystem(const SimConfig& config);
+  /// Not copyable: snapshot() shares the models and copies the mode.
+  MissionSystem(const MissionSystem&) = delete;
+  MissionSystem& operator=(const MissionSystem&) = delete;
 
   // OdeSystem
-  std::size_t size() const override { return layout_.size(); }
   RhsStatus rhs(double t, std::span<const double> y, std::span<double> ydot) const override;
-  std::vector<double> absolute_tolerances() const override { return layout_.absolute_tolerances(); }
-  const std::vector<EventSpec>& events() const override { return events_; }
   bool event_enabled(std::size_t i) const override;
   void event_functions(double t, std::span<const double> y, std::span<double> g) const override;
   EventAction handle_event(std::size_t i, double t, std::span<double> y) override;
-  std::string diagnose(double t, std::span<const double> y) const override;
   std::string event_failure(std::size_t i, double t, std::span<const double> y) const override;
-  std::string phase_name() const override { return std::string(to_string(mode_.phase)); }
 
   // RecordableSystem
-  const StateLayout& layout() const override { return layout_; }
   std::vector<SignalSpec> signal_specs() const override;
   void signal_row(double t, std::span<const double> y, std::span<double> row) const override;
   std::vector<bool> kinematic_signals() const override;
   void kinematic_signal_row(double t, std::span<const double> y, std::span<double> row) const override;
   std::vector<double> initial_state() const override;
-  /// A copy (mode included) that shares nothing mutable with this one; its
-  /// loads and output models refer to this system's, which never change.
+  /// This system's mode and a pointer to its models, which never change.
   std::unique_ptr<const RecordableSystem> snapshot() const override;
 
   /// What an evaluation fills in of MissionSignals.
@@ -116,22 +96,20 @@ class MissionSystem : public RecordableSystem {
     /// signals (kKinematics without the Euler angles) and, after separation,
     /// the descent guidance's heading error (the bank-reversal g). Everything
     /// else is NaN, the actuator commands included, and so are the g-values
-    /// of the events not searched then. About 5,000 instructions against
-    /// 20,000-30,000 for kEvents (callgrind, README Performance).
+    /// of the events not searched then; a fraction of kEvents' cost.
     kEventStates,
     /// The kinematic signals only (sim/core/core_signals.h SignalDef): step 1
     /// (frames, geodetic position, atmosphere, wind, air data, gravity, Euler
     /// angles), the heat flux, the actuator positions and the booster's
     /// position. Mass properties, propulsion, loads, sensors, guidance,
     /// autopilot and allocation are not evaluated: what they fill in is NaN.
-    /// No derivatives (ydot must be empty). About 4,700 instructions
-    /// against some 30,000 for a kOutput evaluation of the winged body
-    /// (callgrind, README Performance).
+    /// No derivatives (ydot must be empty).
     kKinematics,
   };
 
   /// Evaluates the signals `what` asks for, and the derivatives if ydot is not
-  /// empty (with Evaluation::kDerivatives or kOutput).
+  /// empty (with Evaluation::kDerivatives or kOutput), in the steps of the
+  /// file comment.
   RhsStatus evaluate(double t, std::span<const double> y, MissionSignals& s, std::span<double> ydot,
                      Evaluation what = Evaluation::kOutput) const;
 
@@ -144,23 +122,47 @@ class MissionSystem : public RecordableSystem {
   /// evaluates what they read (tests/sim/mission/mission_evaluation_test.cpp).
   void event_functions(double t, std::span<const double> y, std::span<double> g, Evaluation what) const;
 
-  const MissionMode& mode() const { return mode_; }
-
-  // Event indices: the MissionEvent values first, then these, then the
-  // actuators' (8 per actuator, ActuatorBank::event_index).
-  static constexpr std::size_t kLiftoffAeroSwitch = kMissionEventCount;      // = kLiftoffAeroSwitchEvent
-  static constexpr std::size_t kBankReversal = kMissionEventCount + 1;       // = kBankReversalEvent
+  // Event indices: the mission's (sim/mission/mission_events.h) first, then
+  // this one, then the actuators' (8 per actuator, ActuatorBank::event_index).
   /// The winged body leaves its aerodynamic tables' attitude range
   /// (WingedBodyAero::envelope(): alpha below or above the tables, |beta|
   /// beyond them): a loss of control, after which the loads are no data.
   /// g = min(alpha - alpha_min, alpha_max - alpha, beta_max - |beta|), falling
   /// through zero; searched while the winged body flies alone. The run ends
   /// there as failed (EventAction::kFail), naming the angle and the limit.
-  static constexpr std::size_t kAeroEnvelopeExit = kMissionEventCount + 2;
-  static constexpr std::size_t kFirstActuatorEvent = kMissionEventCount + 3; // after sim/mission/mission_events.h
+  static constexpr std::size_t kAeroEnvelopeExit = kMissionEventCount;
+  static constexpr std::size_t kFirstActuatorEvent = kMissionEventCount + 1;
 
  private:
-  void set_control_flags_from(const MissionSignals& s);
+  MissionSystem(std::shared_ptr<const MissionModels> models, MissionMode mode);
+  RhsStatus evaluate_signals(double t, std::span<const double> y, MissionSignals& s) const override {
+    return evaluate(t, y, s, {});
+  }
+  const RotationalModels& rotational() const { return *models_->rotational; }
+
+  /// What one evaluation's steps hand on to the next ones.
+  struct Pass;
+  /// Step 1: the rigid-body state and the environment, then the signals read
+  /// from the state (read_state_signals()); false if the environment fails.
+  bool environment_step(Pass& p, MissionSignals& s) const;
+  /// Evaluation::kKinematics and kEventStates after step 1.
+  void state_signals_only(const Pass& p, MissionSignals& s) const;
+  void mass_properties_step(const Pass& p, MissionSignals& s) const;
+  void sensors_step(const Pass& p, MissionSignals& s) const;
+  /// Step 4: propulsion and loads at the achieved deflections, the totals,
+  /// the weight and the load factor.
+  void loads_step(Pass& p, MissionSignals& s) const;
+  void propulsion(const Pass& p, MissionSignals& s) const;
+  void aero_loads(Pass& p, MissionSignals& s) const;
+  void guidance_step(const Pass& p, MissionSignals& s) const;
+  void autopilot_step(const Pass& p, MissionSignals& s) const;
+  /// Step 7: trim feedforward, control effectiveness and sharing, the
+  /// actuator commands and the RCS torque.
+  void control_sharing_step(const Pass& p, MissionSignals& s) const;
+  void actuator_commands(const Pass& p, MissionSignals& s) const;
+  /// Step 9 (with step 8, the actuators): every derivative into ydot.
+  void derivatives_step(const Pass& p, const MissionSignals& s, std::span<double> ydot) const;
+
   /// The signals read from the state after step 1, for every evaluation:
   /// actuator positions, speed-brake flare, heat flux, the booster's state
   /// (and its geodetic position once it flies alone).
@@ -169,38 +171,6 @@ class MissionSystem : public RecordableSystem {
   void mark_not_evaluated(MissionSignals& s) const;
   /// The output row of the signals in s (signal_row(), kinematic_signal_row()).
   void fill_row_from(const MissionSignals& s, std::span<double> row) const;
-  DescentGuidanceInputs descent_inputs(const MissionSignals& s) const;
-
-  SimConfig config_;
-  const MissionConfig& mission_;
-  StateLayout layout_;
-  RigidBodyBlocks rigid_;
-  FlightEnvironment environment_;
-  LaunchFrame launch_frame_;
-  SolidMotor motor_;
-  MassProperties stack_mass_, winged_body_mass_;
-  AscentAero ascent_aero_;
-  LiftoffNodalAero liftoff_aero_;
-  WingedBodyAero winged_body_aero_;
-  MissionLoads loads_;
-  StagnationHeating heating_;
-  Ins ins_;
-  ActuatorBank actuators_;
-  StateBlock booster_position_eci_, booster_velocity_eci_;
-  AscentGuidance ascent_guidance_;
-  DescentGuidance descent_guidance_;
-  Autopilot autopilot_ascent_, autopilot_descent_;
-  ControlAllocation allocation_;
-  // Actuator indices in the bank, by role.
-  std::array<std::size_t, 4> fin_{};
-  std::size_t sitvc_pitch_ = 0, sitvc_yaw_ = 0, body_flap_ = 0;
-  std::size_t elevon_inner_left_ = 0, elevon_inner_right_ = 0, elevon_outer_left_ = 0, elevon_outer_right_ = 0;
-  std::size_t rudder_left_ = 0, rudder_right_ = 0;
-  double ignition_rise_time_s_ = 0.2;
-  MissionOutputSignals output_signals_;
-  std::vector<EventSpec> events_;
-  std::vector<SignalDef<MissionSignals>> signal_defs_;
-  MissionMode mode_;
 };
 
 }  // namespace rlvsim

@@ -36,43 +36,27 @@
 #include <optional>
 #include <vector>
 
-#include "model/ascent_aero.h"
-#include "model/ascent_guidance.h"
-#include "model/control_allocation.h"
-#include "model/descent_guidance.h"
-#include "model/heating.h"
-#include "model/launch_frame.h"
-#include "model/mass_properties.h"
-#include "model/solid_motor.h"
-#include "model/winged_body_aero.h"
-#include "sim/core/flight_environment.h"
-#include "sim/config/mission_config.h"
-#include "sim/mission/mission_loads.h"
+#include "sim/config/sim_config.h"
+#include "sim/mission/mission_events.h"
+#include "sim/mission/mission_models.h"
 #include "sim/mission/mission_signals.h"
-#include "sim/core/recordable_system.h"
-#include "sim/core/rigid_body_blocks.h"
 #include "sim/mission/trim_map.h"
 
 namespace rlvsim {
 
-class PointMassMissionSystem : public RecordableSystem {
+/// Copyable: its models are shared and immutable, its mode and trim map its own values.
+class PointMassMissionSystem : public MissionSystemBase {
  public:
   explicit PointMassMissionSystem(const SimConfig& config);
 
   // OdeSystem
-  std::size_t size() const override { return layout_.size(); }
   RhsStatus rhs(double t, std::span<const double> y, std::span<double> ydot) const override;
-  std::vector<double> absolute_tolerances() const override { return layout_.absolute_tolerances(); }
-  const std::vector<EventSpec>& events() const override { return events_; }
-  bool event_enabled(std::size_t i) const override;
+  bool event_enabled(std::size_t i) const override { return mission_event_active(mode_, i); }
   void event_functions(double t, std::span<const double> y, std::span<double> g) const override;
   EventAction handle_event(std::size_t i, double t, std::span<double> y) override;
-  std::string diagnose(double t, std::span<const double> y) const override;
-  std::string phase_name() const override { return std::string(to_string(mode_.phase)); }
 
   // RecordableSystem
-  const StateLayout& layout() const override { return layout_; }
-  std::vector<SignalSpec> signal_specs() const override { return specs_of(signal_defs_); }
+  std::vector<SignalSpec> signal_specs() const override { return specs_of(models_->signal_defs); }
   void signal_row(double t, std::span<const double> y, std::span<double> row) const override;
   std::vector<double> initial_state() const override;
 
@@ -81,39 +65,24 @@ class PointMassMissionSystem : public RecordableSystem {
   RhsStatus evaluate(double t, std::span<const double> y, MissionSignals& s, std::span<double> ydot,
                      bool trimmed = true) const;
 
-  const MissionMode& mode() const { return mode_; }
   /// Ends the run at apogee instead of flying on (the ascent optimiser's runs).
   void set_stop_at_apogee(bool stop) { stop_at_apogee_ = stop; }
 
  private:
+  RhsStatus evaluate_signals(double t, std::span<const double> y, MissionSignals& s) const override {
+    return evaluate(t, y, s, {});
+  }
+  /// Steps 1 to 3: the translational state, the environment, the mass
+  /// properties and the attitude (the guidance command); false if the
+  /// environment fails.
+  bool attitude(double t, std::span<const double> y, MissionSignals& s) const;
   /// Trimmed loads at the attitude in s.flight: fills s.allocation (the trim
   /// deflections and RCS torque), s.motor, the aero force and the moments.
   void trim(double t, MissionSignals& s, bool trimmed) const;
-  DescentGuidanceInputs descent_inputs(const MissionSignals& s) const;
+  /// Step 5: eq. 8 with the trimmed forces; mass flow; heat load; booster.
+  void derivatives(const MissionSignals& s, std::span<double> ydot) const;
 
-  SimConfig config_;
-  const MissionConfig& mission_;
-  StateLayout layout_;
-  PointMassBlocks blocks_;
-  FlightEnvironment environment_;
-  LaunchFrame launch_frame_;
-  SolidMotor motor_;
-  MassProperties stack_mass_, winged_body_mass_;
-  AscentAero ascent_aero_;
-  LiftoffNodalAero liftoff_aero_;
-  WingedBodyAero winged_body_aero_;
-  MissionLoads loads_;
-  StagnationHeating heating_;
-  StateBlock booster_position_eci_, booster_velocity_eci_;
-  AscentGuidance ascent_guidance_;
-  DescentGuidance descent_guidance_;
-  ControlAllocation allocation_;
-  MissionOutputSignals output_signals_;
   std::optional<TrimMap> trim_map_;  ///< descent trim on the aerodynamic surfaces (absent if the CM moves)
-  double ignition_rise_time_s_ = 0.2;  ///< [s] as the 6-DOF mission (sim/mission/mission_system.h)
-  std::vector<EventSpec> events_;
-  std::vector<SignalDef<MissionSignals>> signal_defs_;
-  MissionMode mode_;
   bool stop_at_apogee_ = false;
 };
 

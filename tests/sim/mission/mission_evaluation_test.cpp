@@ -22,11 +22,6 @@
 #include <string>
 #include <vector>
 
-#include "model/ascent_aero.h"
-#include "model/ascent_guidance.h"
-#include "model/control_allocation.h"
-#include "model/descent_guidance.h"
-#include "model/solid_motor.h"
 #include "sim/mission/mission_events.h"
 #include "sim/mission/mission_system.h"
 #include "sim/config/sim_config.h"
@@ -44,14 +39,7 @@ using rlvsim::test::same_bits;
 /// Integrates the mission and compares the evaluations at every call.
 class CheckedMission final : public rlvsim::OdeSystem {
  public:
-  CheckedMission(const rlvsim::SimConfig& config, MissionSystem& mission)
-      : config_(config),
-        mission_(mission),
-        ascent_guidance_(config.mission->gnc.ascent_guidance),
-        motor_(config.mission->motor),
-        liftoff_aero_(config.mission->stack_aero.liftoff),
-        descent_guidance_(config.mission->gnc.descent_guidance),
-        allocation_(config.mission->gnc.control_allocation) {}
+  explicit CheckedMission(MissionSystem& mission) : mission_(mission) {}
 
   std::size_t size() const override { return mission_.size(); }
   std::vector<double> absolute_tolerances() const override { return mission_.absolute_tolerances(); }
@@ -87,11 +75,9 @@ class CheckedMission final : public rlvsim::OdeSystem {
     MissionSignals reduced, full;
     mission_.evaluate(t, y, reduced, {}, MissionSystem::Evaluation::kEvents);
     mission_.evaluate(t, y, full, {}, MissionSystem::Evaluation::kOutput);
-    const rlvsim::MissionEventModels models{config_,           ascent_guidance_, motor_,       liftoff_aero_,
-                                            descent_guidance_, allocation_,      config_.initial.altitude_m};
-    std::vector<double> g_reduced(rlvsim::kMissionEventsWithSwitches), g_mission_full(rlvsim::kMissionEventsWithSwitches);
-    rlvsim::mission_event_functions(models, mission_.mode(), t, reduced, g_reduced);
-    rlvsim::mission_event_functions(models, mission_.mode(), t, full, g_mission_full);
+    std::vector<double> g_reduced(rlvsim::kMissionEventCount), g_mission_full(rlvsim::kMissionEventCount);
+    rlvsim::mission_event_functions(mission_.models(), mission_.mode(), t, reduced, g_reduced);
+    rlvsim::mission_event_functions(mission_.models(), mission_.mode(), t, full, g_mission_full);
     for (std::size_t i = 0; i < g_mission_full.size(); ++i) {
       if (!same_bits(g_reduced[i], g_mission_full[i])) ++event_mismatches;
     }
@@ -107,13 +93,7 @@ class CheckedMission final : public rlvsim::OdeSystem {
   mutable long derivative_mismatches = 0, event_mismatches = 0, command_mismatches = 0;
 
  private:
-  const rlvsim::SimConfig& config_;
   MissionSystem& mission_;
-  rlvsim::AscentGuidance ascent_guidance_;
-  rlvsim::SolidMotor motor_;
-  rlvsim::LiftoffNodalAero liftoff_aero_;
-  rlvsim::DescentGuidance descent_guidance_;
-  rlvsim::ControlAllocation allocation_;
 };
 
 class NoOutput final : public rlvsim::OutputSink {
@@ -127,7 +107,7 @@ class NoOutput final : public rlvsim::OutputSink {
 TEST_CASE("the derivatives' and the events' evaluations give the full evaluation's values bit for bit, lift-off to touch down") {
   const rlvsim::SimConfig config = rlvsim::load_config_file(std::string(RLVSIM_SOURCE_DIR) + "/config/wbrv/mission.json");
   MissionSystem mission(config);
-  CheckedMission checked(config, mission);
+  CheckedMission checked(mission);
   std::vector<double> y = mission.initial_state();
   NoOutput sink;
   const rlvsim::RunResult r = rlvsim::make_integrator(config.solver)->integrate(checked, 0.0, y, config.stop.time_s, sink);

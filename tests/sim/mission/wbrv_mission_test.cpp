@@ -80,6 +80,52 @@ double extremum(const rlvsim::RunReport& rep, const std::string& quantity) {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
+/// No surface beyond its limits (config/wbrv/actuators.json).
+void check_surfaces_within_limits(const rlvsim::TrajectoryReader& r) {
+  std::ifstream in(std::string(RLVSIM_SOURCE_DIR) + "/config/wbrv/actuators.json");
+  const auto actuators = nlohmann::json::parse(in).at("actuators");
+  for (const auto& a : actuators) {
+    const std::string name = a.at("name");
+    const double lo = a.contains("position_limit_rad") ? -a.at("position_limit_rad").get<double>()
+                                                       : a.at("position_min_rad").get<double>();
+    const double hi = a.contains("position_limit_rad") ? a.at("position_limit_rad").get<double>()
+                                                       : a.at("position_max_rad").get<double>();
+    const auto d = r.read("deflection_" + name);
+    const auto [mn, mx] = std::minmax_element(d.begin(), d.end());
+    INFO(name);
+    CHECK(*mn >= lo - 1e-9);
+    CHECK(*mx <= hi + 1e-9);
+  }
+}
+
+/// Rows strictly increase in time, also at the touch-down event that ends
+/// the run (its event row is the last row, sim/run/trajectory_recorder.h).
+void check_rows_increase(const rlvsim::TrajectoryReader& r, double t_touchdown_s) {
+  const auto time = r.read("time");
+  std::size_t non_increasing = 0;
+  for (std::size_t i = 1; i < time.size(); ++i) non_increasing += time[i] > time[i - 1] ? 0 : 1;
+  CHECK(non_increasing == 0);
+  CHECK(time.back() == t_touchdown_s);
+}
+
+/// The descent after the first apogee: the peak angle of attack of the
+/// schedule, and beta near zero above Mach 0.3.
+void check_descent_attitude(const rlvsim::TrajectoryReader& r, double t_apogee_s) {
+  const auto time = r.read("time");
+  const auto alpha = r.read("alpha");
+  const auto beta = r.read("beta");
+  const auto mach = r.read("mach");
+  double alpha_peak = -1e9, beta_max = 0.0;
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    if (time[i] > t_apogee_s) alpha_peak = std::max(alpha_peak, alpha[i]);
+    if (mach[i] > 0.3) beta_max = std::max(beta_max, std::abs(beta[i]));
+  }
+  constexpr double kDeg = 0.017453292519943295;
+  CHECK(alpha_peak > 25.0 * kDeg);
+  CHECK(alpha_peak < 32.0 * kDeg);
+  CHECK(beta_max < 1.0 * kDeg);
+}
+
 }  // namespace
 
 TEST_CASE("the WBRV mission flies from lift-off to touch down inside the paper's ascent envelope") {
@@ -109,48 +155,9 @@ TEST_CASE("the WBRV mission flies from lift-off to touch down inside the paper's
       CHECK(heat_ascent_W_cm2 > 25.0);
       CHECK(heat_ascent_W_cm2 < 60.0);
 
-      // No surface beyond its limits.
-      std::ifstream in(std::string(RLVSIM_SOURCE_DIR) + "/config/wbrv/actuators.json");
-      const auto actuators = nlohmann::json::parse(in).at("actuators");
-      for (const auto& a : actuators) {
-        const std::string name = a.at("name");
-        const double lo = a.contains("position_limit_rad") ? -a.at("position_limit_rad").get<double>()
-                                                           : a.at("position_min_rad").get<double>();
-        const double hi = a.contains("position_limit_rad") ? a.at("position_limit_rad").get<double>()
-                                                           : a.at("position_max_rad").get<double>();
-        const auto d = r.read("deflection_" + name);
-        const auto [mn, mx] = std::minmax_element(d.begin(), d.end());
-        INFO(name);
-        CHECK(*mn >= lo - 1e-9);
-        CHECK(*mx <= hi + 1e-9);
-      }
-
-      // Rows strictly increase in time, also at the touch-down event that
-      // ends the run (its event row is the last row, sim/run/trajectory_recorder.h).
-      {
-        const auto time = r.read("time");
-        std::size_t non_increasing = 0;
-        for (std::size_t i = 1; i < time.size(); ++i) non_increasing += time[i] > time[i - 1] ? 0 : 1;
-        CHECK(non_increasing == 0);
-        CHECK(time.back() == ev.at("touchdown"));
-      }
-
-      // Descent: after the first apogee.
-      {
-        const auto time = r.read("time");
-        const auto alpha = r.read("alpha");
-        const auto beta = r.read("beta");
-        const auto mach = r.read("mach");
-        double alpha_peak = -1e9, beta_max = 0.0;
-        for (std::size_t i = 0; i < time.size(); ++i) {
-          if (time[i] > ev.at("apogee")) alpha_peak = std::max(alpha_peak, alpha[i]);
-          if (mach[i] > 0.3) beta_max = std::max(beta_max, std::abs(beta[i]));
-        }
-        constexpr double kDeg = 0.017453292519943295;
-        CHECK(alpha_peak > 25.0 * kDeg);
-        CHECK(alpha_peak < 32.0 * kDeg);
-        CHECK(beta_max < 1.0 * kDeg);
-      }
+      check_surfaces_within_limits(r);
+      check_rows_increase(r, ev.at("touchdown"));
+      check_descent_attitude(r, ev.at("apogee"));
       const double heat_descent_W_cm2 = extremum(m.report, "max heat flux in descent") * 1e-4;
       CHECK(heat_descent_W_cm2 > 8.0);
       CHECK(heat_descent_W_cm2 < 25.0);
