@@ -141,7 +141,7 @@ DavemlVehicleConfig parse_daveml_vehicle(const nlohmann::json& root, const std::
                          {"aero", {{"model", "none"}}}};
   c.sim = parse_config(sim_json, base_directory);
   const ConfigNode n = top.object("daveml_vehicle");
-  n.expect_only({"models", "aero_coefficients", "forces", "mass_properties", "initial_rates", "trim"});
+  n.expect_only({"models", "aero_coefficients", "forces", "mass_properties", "states", "initial_rates", "trim"});
   for (const ConfigNode& m : n.array_of_objects("models")) c.models.push_back(parse_model(m, base_directory));
   if (const auto a = n.optional_child("aero_coefficients")) {
     const ConfigNode ac = n.object("aero_coefficients");
@@ -166,6 +166,19 @@ DavemlVehicleConfig parse_daveml_vehicle(const nlohmann::json& root, const std::
     }
   }
   c.mass_properties = parse_mass(n.object("mass_properties"));
+  if (n.has("states")) {
+    for (const ConfigNode& s : n.array_of_objects("states")) {
+      s.expect_only({"name", "input", "derivative", "initial", "absolute_tolerance"});
+      DavemlStateConfig st;
+      st.path = s.path();
+      st.name = s.string("name");
+      st.input = dotted_ref(s.string("input"), s.path() + "/input");
+      st.derivative = dotted_ref(s.string("derivative"), s.path() + "/derivative");
+      st.initial = s.number("initial", 0.0);
+      st.absolute_tolerance = s.positive("absolute_tolerance", st.absolute_tolerance);
+      c.states.push_back(st);
+    }
+  }
   c.level_initial_rates = n.one_of("initial_rates", {"config", "level"}, "config") == "level";
   if (n.has("trim")) c.trim = parse_trim(n.object("trim"));
   return c;

@@ -24,6 +24,9 @@
 //     "mass_properties": {"model", "mass", "inertia": [Ixx, Iyy, Izz, Ixy,
 //       Ixz, Iyz], "cm_wrt_mrc": [x, y, z]} (products as in
 //       model/rigid_body.h inertia_tensor);
+//     "states" (optional): [{"name", "input": "<model>.<varID>",
+//       "derivative": "<model>.<varID>", "initial", "absolute_tolerance"}]:
+//       model states as named state blocks (DavemlStateConfig);
 //     "initial_rates" (optional, "config" or "level"; default "config"):
 //       "config" takes /sim/initial/omega_body_rad_s; "level" gives the body
 //       the rotation of the local NED frame (Earth rotation plus the
@@ -56,7 +59,8 @@ namespace rlvsim {
 std::optional<double> daveml_unit_factor(const std::string& unit);
 
 struct DavemlInputSource {
-  enum class Kind { kSignal, kModelOutput, kConstant, kSchedule };
+  /// kState: set by a "states" entry, never written under "inputs".
+  enum class Kind { kSignal, kModelOutput, kConstant, kSchedule, kState };
   Kind kind = Kind::kConstant;
   std::string signal;                                  ///< kSignal: simulation signal name
   std::optional<std::string> unit;                     ///< kSignal: overrides the file's unit
@@ -97,6 +101,18 @@ struct DavemlMassProperties {
   std::array<DavemlVarRef, 3> cm_wrt_mrc;
 };
 
+/// A model state (an engine lag, a filter): a state block whose value feeds
+/// a model input and whose derivative is a model variable, both in the
+/// input's file unit (per second for the derivative).
+struct DavemlStateConfig {
+  std::string name;          ///< state block name
+  DavemlVarRef input;        ///< the input that reads the state
+  DavemlVarRef derivative;   ///< its time derivative
+  double initial = 0.0;      ///< [input unit] value at t = 0
+  double absolute_tolerance = 1e-8;  ///< [input unit] CVODE's per-component tolerance
+  std::string path;
+};
+
 struct DavemlTrimConfig {
   std::array<DavemlVarRef, 2> controls;  ///< constant inputs solved for
   /// Inputs held at a value while trimming only (e.g. the autopilot off).
@@ -110,6 +126,7 @@ struct DavemlVehicleConfig {
   std::vector<DavemlForceLoads> forces;
   DavemlMassProperties mass_properties;
   std::optional<DavemlTrimConfig> trim;
+  std::vector<DavemlStateConfig> states;
   bool level_initial_rates = false;  ///< "initial_rates": "level"
 };
 

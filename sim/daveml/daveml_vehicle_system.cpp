@@ -107,20 +107,12 @@ DavemlVehicleSystem::DavemlVehicleSystem(const DavemlVehicleConfig& config)
     } catch (const DavemlError& e) {
       throw ConfigError(mc.path + "/file", e.what());
     }
-    const std::vector<double> defaults = l.model->initial_values();
     for (const auto& [var, src] : mc.inputs) {
       const auto i = l.model->find(var);
       if (!i || !l.model->variable(*i).is_input) {
         throw ConfigError(src.path, "model \"" + mc.name + "\" (" + mc.file + ") has no input \"" + var + "\"");
       }
       l.bindings.push_back(bind(l, *i, src));
-    }
-    for (std::size_t i : l.model->inputs()) {
-      const bool bound = std::any_of(l.bindings.begin(), l.bindings.end(), [&](const Binding& b) { return b.input == i; });
-      if (!bound && std::isnan(defaults[i])) {
-        throw ConfigError(mc.path + "/inputs", "input \"" + l.model->variable(i).var_id +
-                                                   "\" has no initialValue in the file: wire it");
-      }
     }
     for (const DavemlModel::Relation& r : l.model->relations()) {
       events_.push_back(EventSpec{mc.name + "." + l.model->variable(r.variable).var_id + "@" + std::to_string(r.line),
@@ -149,15 +141,51 @@ DavemlVehicleSystem::DavemlVehicleSystem(const DavemlVehicleConfig& config)
   mass_ = resolve(config.mass_properties.mass);
   for (int k = 0; k < 6; ++k) inertia_[k] = resolve(config.mass_properties.inertia[k]);
   for (int k = 0; k < 3; ++k) cm_[k] = resolve(config.mass_properties.cm_wrt_mrc[k]);
+  add_model_states();
+  check_inputs_wired();
   pitch_rad_ = config.sim.initial.euler_ned_rad.y();
   if (config.trim) trim();
+}
+
+void DavemlVehicleSystem::add_model_states() {
+  for (const DavemlStateConfig& sc : config_.states) {
+    const Ref input = resolve(sc.input);
+    Loaded& l = models_[input.model];
+    if (!l.model->variable(input.variable).is_input) throw ConfigError(sc.path + "/input", "not an input of the model");
+    if (std::any_of(l.bindings.begin(), l.bindings.end(), [&](const Binding& b) { return b.input == input.variable; })) {
+      throw ConfigError(sc.path + "/input", "already wired under /daveml_vehicle/models: a state input is the state's only");
+    }
+    ModelState st;
+    st.block = layout_.add_block(sc.name, 1, l.model->variable(input.variable).units, sc.absolute_tolerance);
+    st.derivative = resolve(sc.derivative);
+    Binding b;
+    b.kind = DavemlInputSource::Kind::kState;
+    b.input = input.variable;
+    b.state = st.block.offset;
+    l.bindings.push_back(b);
+    states_.push_back(st);
+  }
+}
+
+void DavemlVehicleSystem::check_inputs_wired() const {
+  for (std::size_t m = 0; m < models_.size(); ++m) {
+    const Loaded& l = models_[m];
+    const std::vector<double> defaults = l.model->initial_values();
+    for (std::size_t i : l.model->inputs()) {
+      const bool bound = std::any_of(l.bindings.begin(), l.bindings.end(), [&](const Binding& b) { return b.input == i; });
+      if (!bound && std::isnan(defaults[i])) {
+        throw ConfigError(config_.models[m].path + "/inputs", "input \"" + l.model->variable(i).var_id +
+                                                                  "\" has no initialValue in the file: wire it");
+      }
+    }
+  }
 }
 
 double DavemlVehicleSystem::get(const Values& v, const Ref& r) const {
   return r.none ? 0.0 : v[r.model][r.variable] * r.si_per_unit;
 }
 
-void DavemlVehicleSystem::evaluate_models(const FlightSignals& s, Values& v) const {
+void DavemlVehicleSystem::evaluate_models(const FlightSignals& s, std::span<const double> y, Values& v) const {
   v.resize(models_.size());
   for (std::size_t m = 0; m < models_.size(); ++m) {
     const Loaded& l = models_[m];
@@ -169,6 +197,7 @@ void DavemlVehicleSystem::evaluate_models(const FlightSignals& s, Values& v) con
         case DavemlInputSource::Kind::kModelOutput: x = v[b.model][b.variable]; break;
         case DavemlInputSource::Kind::kConstant: x = b.value; break;
         case DavemlInputSource::Kind::kSchedule: x = scheduled(b.schedule, s.t); break;
+        case DavemlInputSource::Kind::kState: x = y[b.state]; break;
       }
     }
     l.model->evaluate(v[m]);
@@ -179,7 +208,7 @@ RhsStatus DavemlVehicleSystem::evaluate(double t, std::span<const double> y, Fli
                                         std::span<double> ydot) const {
   const Quaternion q_raw = read_rigid_body_state(rigid_, t, y, s);
   if (!environment_.evaluate(s)) return RhsStatus::kFatal;
-  evaluate_models(s, v);
+  evaluate_models(s, y, v);
 
   // Loads about the MRC.
   Eigen::Vector3d F_body = Eigen::Vector3d::Zero();
@@ -216,6 +245,7 @@ RhsStatus DavemlVehicleSystem::evaluate(double t, std::span<const double> y, Fli
   rigid_.q_eci_to_body.vec<4>(ydot) = attitude_rate(q_raw, s.omega_body, config_.sim.quaternion_norm_gain_1_s);
   rigid_.omega_body.vec<3>(ydot) = angular_acceleration_body(inertia, s.omega_body, s.M_total_cm_body);
   rigid_.mass.scalar(ydot) = 0.0;
+  for (const ModelState& st : states_) st.block.scalar(ydot) = v[st.derivative.model][st.derivative.variable];
   return all_finite(ydot) ? RhsStatus::kOk : RhsStatus::kFatal;
 }
 
@@ -294,10 +324,11 @@ std::vector<double> DavemlVehicleSystem::state_with_pitch(double pitch_rad) cons
   // The mass: the mass-properties model does not depend on the flight state here.
   FlightSignals s;
   rigid_.mass.scalar(ys) = 1.0;
+  for (std::size_t k = 0; k < states_.size(); ++k) states_[k].block.scalar(ys) = config_.states[k].initial;
   read_rigid_body_state(rigid_, 0.0, y, s);
   environment_.evaluate(s);
   Values v;
-  evaluate_models(s, v);
+  evaluate_models(s, y, v);
   rigid_.mass.scalar(ys) = get(v, mass_);
   return y;
 }

@@ -18,7 +18,9 @@
 //   5. transfer to the CM: M_cm = M_mrc - r_cm_wrt_mrc x F (the CM position
 //      from the mass-properties model)
 //   6. derivatives: eq. 8 (translation in ECI), eq. 11, eq. 27, dm/dt = 0
-//      (the mass block holds the model's mass, set at t = 0).
+//      (the mass block holds the model's mass, set at t = 0), and each model
+//      state's derivative variable (config "states": a named block after the
+//      rigid-body blocks, in its input's file unit).
 //
 // Simulation signals (SI; a model input converts them to its file unit):
 //   true_airspeed [m/s], equivalent_airspeed [m/s] (V sqrt(rho / 1.225)),
@@ -108,7 +110,9 @@ class DavemlVehicleSystem : public RecordableSystem {
     std::size_t model = 0, variable = 0;  ///< kModelOutput
     double value = 0.0;                   ///< kConstant
     std::vector<std::array<double, 2>> schedule;
+    std::size_t state = 0;                ///< kState: index in y
   };
+
   struct Loaded {
     std::string name;
     std::shared_ptr<const DavemlModel> model;
@@ -119,11 +123,15 @@ class DavemlVehicleSystem : public RecordableSystem {
     double si_per_unit = 1.0;
     bool none = true;
   };
+  struct ModelState {
+    StateBlock block;
+    Ref derivative;
+  };
   using Values = std::vector<std::vector<double>>;
 
   RhsStatus evaluate(double t, std::span<const double> y, FlightSignals& s, Values& v,
                      std::span<double> ydot) const;
-  void evaluate_models(const FlightSignals& s, Values& v) const;
+  void evaluate_models(const FlightSignals& s, std::span<const double> y, Values& v) const;
   double get(const Values& v, const Ref& r) const;
   Ref resolve(const DavemlVarRef& ref) const;
   Binding bind(const Loaded& target, std::size_t input, const DavemlInputSource& src) const;
@@ -131,6 +139,10 @@ class DavemlVehicleSystem : public RecordableSystem {
   /// [rad/s] rotation of the NED frame w.r.t. the Earth at the initial position and velocity, NED axes.
   Eigen::Vector3d transport_rate_ned(const InitialConditions& ic) const;
   void trim();
+  /// Declares the "states" blocks and binds their inputs.
+  void add_model_states();
+  /// ConfigError for a model input neither wired nor given an initialValue.
+  void check_inputs_wired() const;
   /// The binding of a wired input (ConfigError naming ref.path otherwise).
   Binding& binding_of(const DavemlVarRef& ref);
   Eigen::Vector3d trim_residual(double pitch_rad) const;
@@ -144,6 +156,7 @@ class DavemlVehicleSystem : public RecordableSystem {
   bool has_coefficients_ = false;
   std::vector<std::array<Ref, 6>> forces_;  ///< X, Y, Z, L, M, N
   Ref mass_, inertia_[6], cm_[3];
+  std::vector<ModelState> states_;
   double pitch_rad_ = 0.0;  ///< initial pitch (trimmed or from the config)
   TrimResult trim_;
   std::vector<EventSpec> events_{EventSpec{"ground_impact", EventDirection::kFalling}};
