@@ -24,7 +24,12 @@
 // except the references: for tolerance studies.
 //
 // Timed runs integrate into a sink that keeps only the events and the last
-// row, so they measure the integration. Separately:
+// row, so they measure the integration. The point mass's cost against the
+// 6-DOF run (the issue "point-mass reference" asks for at most a fifth): the
+// process CPU time of building the system (the point mass's trim map
+// included) and integrating lift-off to touch down without output, the
+// smallest of the runs of "default" and "point mass default" (other processes
+// on the machine only ever add to a measurement). Separately:
 //   - RHS cost: at every 50 s of simulated time of a default run, the
 //     right-hand side is called 2000 times at that (t, y) and mode; the mean
 //     over the samples [ns per call], 6-DOF and point mass;
@@ -38,6 +43,8 @@
 // --quick: one run per setting, no RK4 1 ms / Euler, which take minutes.
 // --only NAME: the settings whose label contains NAME (repeatable; "rhs",
 // "output" select those measurements).
+
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -68,6 +75,13 @@ using rlvsim::IntegratorKind;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+/// [s] CPU time of this process so far.
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 struct EventTime {
   std::string name;
   double t;
@@ -76,6 +90,7 @@ struct EventTime {
 /// What a timed run keeps: the events and the final state.
 struct RunOutcome {
   double wall_s = 0.0;
+  double cpu_s = 0.0;  ///< [s] process CPU time of building the system and integrating
   rlvsim::SolverStats stats;
   std::vector<EventTime> events;
   double t_end = 0.0;
@@ -172,6 +187,7 @@ rlvsim::SimConfig configure(const rlvsim::SimConfig& base, const Setting& s, boo
 }
 
 RunOutcome run_once(const rlvsim::SimConfig& c) {
+  const double cpu0 = cpu_seconds();
   auto system = rlvsim::make_system(c);
   std::vector<double> y = system->initial_state();
   EventSink sink;
@@ -180,6 +196,7 @@ RunOutcome run_once(const rlvsim::SimConfig& c) {
   const rlvsim::RunResult r = integrator->integrate(*system, 0.0, y, c.stop.time_s, sink);
   RunOutcome o;
   o.wall_s = seconds_since(t0);
+  o.cpu_s = cpu_seconds() - cpu0;
   if (!r.success) throw std::runtime_error(r.message);
   o.stats = r.stats;
   o.events = std::move(sink.events);
@@ -347,17 +364,19 @@ int main(int argc, char** argv) {
   out["settings"] = nlohmann::json::array();
   std::printf("\n%-20s %9s %5s %8s %9s %7s %6s %8s %6s %6s %6s %11s %11s %s\n", "setting", "wall [s]", "runs", "steps",
               "RHS", "Jac", "LU", "roots", "errf", "nlcf", "rest", "|dr_td| [m]", "max dt_ev[s]", "(worst event, unmatched)");
+  std::map<std::string, double> least_cpu_s;  ///< per setting, the smallest CPU time of its runs
   for (const Setting& s : settings) {
     if (!selected(only, s.label) || (quick && s.slow)) continue;
     const rlvsim::SimConfig c = configure(s.point_mass ? point_mass : six_dof, s, false);
     const RunOutcome& ref = reference[s.point_mass ? "point_mass" : "six_dof"];
-    std::vector<double> walls;
+    std::vector<double> walls, cpus;
     RunOutcome o;
     double spent = 0.0;
     try {
       for (int i = 0; i < repeat && (i == 0 || spent < budget_s); ++i) {
         o = run_once(c);
         walls.push_back(o.wall_s);
+        cpus.push_back(o.cpu_s);
         spent += o.wall_s;
       }
     } catch (const std::exception& e) {
@@ -366,6 +385,7 @@ int main(int argc, char** argv) {
       continue;
     }
     const double wall = median(walls);
+    least_cpu_s[s.label] = *std::min_element(cpus.begin(), cpus.end());
     const double dr = (o.r_ecef_end - ref.r_ecef_end).norm();
     const EventComparison ev = compare_events(o.events, ref.events);
     const auto& st = o.stats;
@@ -400,6 +420,14 @@ int main(int argc, char** argv) {
                                {"max_event_time_error_s", ev.max_error_s},
                                {"worst_event", ev.worst},
                                {"unmatched_events", ev.unmatched}});
+  }
+
+  if (least_cpu_s.count("default") && least_cpu_s.count("point mass default")) {
+    const double six = least_cpu_s["default"], pm = least_cpu_s["point mass default"];
+    std::printf("\npoint mass / 6-DOF cost (CPU time of building the system and integrating, no output, smallest of "
+                "the runs): %.3f s / %.3f s = %.3f (the issue asks at most 0.2)\n",
+                pm, six, pm / six);
+    out["cpu_s"] = {{"six_dof", six}, {"point_mass", pm}, {"ratio", pm / six}};
   }
 
   if (selected(only, "rhs")) {

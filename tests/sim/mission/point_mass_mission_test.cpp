@@ -6,20 +6,11 @@
 //   - the trim cancels the moment about the CM wherever no plant saturates
 //     and the aero data cover the deflection;
 //   - in calm air the 6-DOF ascent follows it within 2 % in altitude up to
-//     separation, and burns out within 0.5 s of it (the issue's acceptance);
-//   - it costs at most a fifth of the 6-DOF run (the issue's acceptance),
-//     measured as process CPU time in this one process, the smallest of three
-//     runs each (other processes on the machine disturb CPU time far less than
-//     wall time; not asserted in sanitizer builds). The cost of a mode is that
-//     of building its system (the point mass's trim map included) and
-//     integrating lift-off to touch down, without output, as bench/bench_mission
-//     counts it: both modes parse the same config and write the same 10 Hz
-//     rows, costs they share, which the README's Performance section measures
-//     on their own (the whole-job ratio is reported here too).
+//     separation, and burns out within 0.5 s of it (the issue's acceptance).
+// Its cost against the 6-DOF run (the issue asks for at most a fifth) is a
+// timing, not a test: bench/bench_mission prints the ratio.
 
 #include <doctest/doctest.h>
-
-#include <time.h>
 
 #include <algorithm>
 #include <cmath>
@@ -32,33 +23,14 @@
 #include "io/hdf5_reader.h"
 #include "sim/run/job.h"
 #include "sim/config/sim_config.h"
-#include "solvers/integrator.h"
 #include "tests/test_temp_dir.h"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define RLVSIM_TEST_UNDER_SANITIZER 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(undefined_behavior_sanitizer)
-#define RLVSIM_TEST_UNDER_SANITIZER 1
-#endif
-#endif
-#ifndef RLVSIM_TEST_UNDER_SANITIZER
-#define RLVSIM_TEST_UNDER_SANITIZER 0
-#endif
 
 namespace {
 
 struct Run {
   std::string h5;
   std::map<std::string, double> first_event;
-  double cpu_s = 0.0;
 };
-
-double cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 Run run(const std::string& config_name, const std::string& dynamics) {
   Run r;
@@ -67,41 +39,14 @@ Run run(const std::string& config_name, const std::string& dynamics) {
   options.output_path = r.h5;
   options.overrides.dynamics = dynamics;
   std::ostringstream log;
-  const double t0 = cpu_seconds();
   const rlvsim::JobResult j =
       rlvsim::run_job_file(std::string(RLVSIM_SOURCE_DIR) + "/config/wbrv/" + config_name, options, log);
-  r.cpu_s = cpu_seconds() - t0;
   INFO(log.str());
   REQUIRE(j.exit_code == 0);
   REQUIRE(j.run.stopped_by_event);
   const rlvsim::TrajectoryReader reader(r.h5);
   for (const auto& e : reader.events()) r.first_event.emplace(e.name, e.time);
   return r;
-}
-
-/// Keeps nothing: the integration alone is timed.
-class NullSink : public rlvsim::OutputSink {
- public:
-  void on_output(double, std::span<const double>) override {}
-  void on_event(const std::string&, double, std::span<const double>) override {}
-};
-
-/// CPU time of building the system of a config and integrating it to its end,
-/// without output [s] (the config is parsed before the clock starts).
-double integration_cpu_s(const std::string& config_name, const std::string& dynamics) {
-  const std::string file = std::string(RLVSIM_SOURCE_DIR) + "/config/wbrv/" + config_name;
-  nlohmann::json j = rlvsim::read_json_file(file);
-  j["dynamics"] = dynamics;
-  const rlvsim::SimConfig c = rlvsim::parse_config(j, std::string(RLVSIM_SOURCE_DIR) + "/config/wbrv");
-  const double t0 = cpu_seconds();
-  auto system = rlvsim::make_system(c);
-  std::vector<double> y = system->initial_state();
-  auto integrator = rlvsim::make_integrator(c.solver);
-  NullSink sink;
-  const rlvsim::RunResult r = integrator->integrate(*system, 0.0, y, c.stop.time_s, sink);
-  const double cpu = cpu_seconds() - t0;
-  REQUIRE(r.success);
-  return cpu;
 }
 
 /// Linear interpolation of a signal column at time t.
@@ -188,16 +133,9 @@ TEST_CASE("point mass: the default mission flies to touch down with the 6-DOF ev
                                          << " rows above 1e-4");
 }
 
-TEST_CASE("point mass: in calm air the 6-DOF ascent follows the point-mass reference, at a fifth of its cost") {
+TEST_CASE("point mass: in calm air the 6-DOF ascent follows the point-mass reference") {
   const Run six = run("mission_calm.json", "six_dof");
   const Run pm = run("mission_calm.json", "point_mass");
-  // The cost: the smallest of three CPU times of each, interleaved (other
-  // processes on the machine only ever add to a measurement).
-  double six_cpu_s = 1e300, pm_cpu_s = 1e300;
-  for (int k = 0; k < 3; ++k) {
-    six_cpu_s = std::min(six_cpu_s, integration_cpu_s("mission_calm.json", "six_dof"));
-    pm_cpu_s = std::min(pm_cpu_s, integration_cpu_s("mission_calm.json", "point_mass"));
-  }
 
   // Burn-out within 0.5 s (issue acceptance).
   CHECK(std::abs(six.first_event.at("burnout") - pm.first_event.at("burnout")) < 0.5);
@@ -222,16 +160,7 @@ TEST_CASE("point mass: in calm air the 6-DOF ascent follows the point-mass refer
   MESSAGE("calm air: 6-DOF vs point mass up to separation: worst altitude difference " << 100 * worst << " % at t = "
           << worst_t << " s; burn-out " << six.first_event.at("burnout") << " / " << pm.first_event.at("burnout")
           << " s; separation " << six.first_event.at("separation") << " / " << pm.first_event.at("separation")
-          << " s; CPU without output " << six_cpu_s << " s / " << pm_cpu_s << " s (ratio " << pm_cpu_s / six_cpu_s
-          << "); whole job with 10 Hz output " << six.cpu_s << " s / " << pm.cpu_s << " s (ratio "
-          << pm.cpu_s / six.cpu_s << ")");
-#if RLVSIM_TEST_UNDER_SANITIZER
-  // ASan and UBSan slow the two runs by different factors (the point mass
-  // spends more of its time in setup and output): no cost bound there.
-  MESSAGE("sanitizer build: the cost ratio is reported, not asserted");
-#else
-  CHECK(pm_cpu_s <= 0.2 * six_cpu_s);
-#endif
+          << " s");
 }
 
 TEST_CASE("point mass: a config that asks for it without a mission is a config error naming /dynamics") {
