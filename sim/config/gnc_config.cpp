@@ -97,7 +97,7 @@ Fields<AscentGuidanceReading> ascent_guidance_fields(const std::string& schedule
            note_field<AscentGuidanceReading>("schedule"),  // read first, to choose the table
            {rise_key, [rise_lo, rise_hi](auto& n, auto& k, auto& r) { r.p.vertical_rise_end = n.in_range(k, rise_lo, rise_hi); }},
            // "cubic": C1 steering, no kink in the attitude command at every row of a
-           // finely sampled table (README Performance); "linear" by default.
+           // finely sampled table (docs/performance.md); "linear" by default.
            {"interpolation", [](auto& n, auto& k, auto& r) { r.interpolation = table_interpolation(n, k); }},
            note_field<AscentGuidanceReading>("description"),
            note_field<AscentGuidanceReading>("provenance"),

@@ -74,7 +74,7 @@ struct WindConfig {
   double scale = 1.0;           ///< [-] multiplies the profile
   std::optional<WindPerturbationConfig> perturbation;  ///< model "profile"
   /// Along altitude (model/table.h): "cubic" is C1, so the right-hand side has
-  /// no kink at the profile's breakpoints (README Performance).
+  /// no kink at the profile's breakpoints (docs/performance.md).
   TableInterpolation interpolation = TableInterpolation::kLinear;
   std::optional<WindProfileTables> profile;  ///< model "profile": read from file
 };

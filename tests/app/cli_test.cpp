@@ -1,7 +1,7 @@
 // The command-line program end to end: --version, check, run with overrides,
 // export to CSV, and the exit codes of the contract (0 success, 1 run
 // failure, 2 bad config or arguments). Truth: the CLI's documented contract
-// (README "Using it") and the output grid arithmetic (30 s at 20 Hz = 601 rows,
+// (README "Commands") and the output grid arithmetic (30 s at 20 Hz = 601 rows,
 // plus one row per event).
 
 #include <doctest/doctest.h>

@@ -9,7 +9,7 @@
 //    data's range, config/wbrv/aero/README.md), and wb_lateral_basic.csv's
 //    beta_deg column 0 to 10 deg;
 //  - a nose-down pitching-moment offset the pitch surfaces cannot trim
-//    (Cm offset -0.006; the README's Monte Carlo section found the threshold
+//    (Cm offset -0.006; the Monte Carlo campaigns of 2026-12 found the threshold
 //    at about -0.0045) makes the vehicle pitch down through alpha = -10 deg
 //    after the RCS-to-surface handover; the nominal flight never leaves the
 //    range (alpha 6.4 to 30.4 deg after separation).
