@@ -112,7 +112,7 @@ DavemlVarRef dotted_ref(const std::string& name, const std::string& path) {
 }
 
 DavemlTrimConfig parse_trim(const ConfigNode& n) {
-  n.expect_only({"controls", "hold"});
+  n.expect_only({"controls", "hold", "set"});
   DavemlTrimConfig t;
   const std::vector<std::string> names = n.string_array("controls");
   if (names.size() != 2) throw ConfigError(n.path() + "/controls", "expected two \"<model>.<varID>\" names");
@@ -120,6 +120,22 @@ DavemlTrimConfig parse_trim(const ConfigNode& n) {
   if (n.has("hold")) {
     const ConfigNode hold = n.object("hold");
     for (const auto& key : hold.keys()) t.hold.emplace_back(dotted_ref(key, hold.path() + "/" + key), hold.number(key));
+  }
+  if (n.has("set")) {
+    const ConfigNode set = n.object("set");
+    for (const auto& key : set.keys()) {
+      DavemlTrimConfig::Set s{dotted_ref(key, set.path() + "/" + key), "", std::nullopt};
+      if (set.child(key).json().is_string()) {
+        s.signal = set.string(key);
+      } else {
+        const ConfigNode o = set.object(key);
+        o.expect_only({"signal", "unit"});
+        s.signal = o.string("signal");
+        if (o.has("unit")) s.unit = o.string("unit");
+        if (s.unit && !daveml_unit_factor(*s.unit)) throw ConfigError(o.path() + "/unit", "unknown unit \"" + *s.unit + "\"");
+      }
+      t.set.push_back(s);
+    }
   }
   return t;
 }

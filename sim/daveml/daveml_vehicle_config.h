@@ -37,7 +37,13 @@
 //       zero airspeed rate, zero altitude acceleration and zero pitch
 //       acceleration at t = 0 (wings level, the initial velocity kept);
 //       "hold": {"<model>.<varID>": value, ...} sets wired inputs to a
-//       value while trimming only (the autopilot engages after the trim).
+//       value while trimming only (the autopilot engages after the trim);
+//       "set": {"<model>.<varID>": "<signal>" or {"signal", "unit"}} writes
+//       the trimmed state's signal into an input (DavemlTrimConfig::Set),
+//       e.g. an autopilot's design point.
+//     A model input under "inputs" may also name a constant of the file (a
+//     variable with an initialValue that nothing computes): the config's
+//     source then replaces the file's value.
 // Units: the unit of a model variable is the file's (units="ft_s"), converted
 // at the boundary through the table of daveml_unit_factor(); "unit" on a
 // signal source overrides the file's. Every error is a ConfigError naming
@@ -117,6 +123,15 @@ struct DavemlTrimConfig {
   std::array<DavemlVarRef, 2> controls;  ///< constant inputs solved for
   /// Inputs held at a value while trimming only (e.g. the autopilot off).
   std::vector<std::pair<DavemlVarRef, double>> hold;
+  /// Inputs set from the trimmed state: a "value" input becomes the signal
+  /// (in `unit`, or the variable's file unit), a "schedule" input is shifted
+  /// so that its value at t = 0 is the signal.
+  struct Set {
+    DavemlVarRef target;
+    std::string signal;
+    std::optional<std::string> unit;
+  };
+  std::vector<Set> set;
 };
 
 struct DavemlVehicleConfig {

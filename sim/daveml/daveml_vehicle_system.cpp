@@ -80,7 +80,7 @@ DavemlVehicleSystem::Binding DavemlVehicleSystem::bind(const Loaded& target, std
   return b;
 }
 
-DavemlVehicleSystem::Ref DavemlVehicleSystem::resolve(const DavemlVarRef& ref) const {
+DavemlVehicleSystem::Ref DavemlVehicleSystem::resolve(const DavemlVarRef& ref, bool need_unit) const {
   Ref r;
   if (ref.var.empty()) return r;
   const auto m = std::find_if(models_.begin(), models_.end(), [&](const Loaded& l) { return l.name == ref.model; });
@@ -92,7 +92,9 @@ DavemlVehicleSystem::Ref DavemlVehicleSystem::resolve(const DavemlVarRef& ref) c
   r.none = false;
   const auto f = daveml_unit_factor(m->model->variable(*i).units);
   r.si_per_unit = f.value_or(1.0);
-  if (!f) throw ConfigError(ref.path, "unit \"" + m->model->variable(*i).units + "\" is not in the unit table");
+  if (!f && need_unit) {
+    throw ConfigError(ref.path, "unit \"" + m->model->variable(*i).units + "\" is not in the unit table");
+  }
   return r;
 }
 
@@ -103,7 +105,9 @@ DavemlVehicleSystem::DavemlVehicleSystem(const DavemlVehicleConfig& config)
     Loaded l;
     l.name = mc.name;
     try {
-      l.model = std::make_shared<const DavemlModel>(read_daveml_file(mc.file).description);
+      DavemlDescription d = read_daveml_file(mc.file).description;
+      override_constants(d, mc);
+      l.model = std::make_shared<const DavemlModel>(d);
     } catch (const DavemlError& e) {
       throw ConfigError(mc.path + "/file", e.what());
     }
@@ -164,6 +168,42 @@ void DavemlVehicleSystem::add_model_states() {
     b.state = st.block.offset;
     l.bindings.push_back(b);
     states_.push_back(st);
+  }
+}
+
+void DavemlVehicleSystem::override_constants(DavemlDescription& d, const DavemlModelConfig& mc) {
+  // A constant named under "inputs" becomes an input, its initialValue the default.
+  for (DavemlVariable& v : d.variables) {
+    if (v.is_input || v.calculation || !v.initial_value || !mc.inputs.count(v.var_id)) continue;
+    const bool tabulated = std::any_of(d.functions.begin(), d.functions.end(),
+                                       [&](const DavemlFunction& f) { return f.output_var_id == v.var_id; });
+    if (!tabulated) v.is_input = true;
+  }
+}
+
+void DavemlVehicleSystem::apply_trim_sets() {
+  const std::vector<double> y = initial_state();
+  FlightSignals s;
+  read_rigid_body_state(rigid_, 0.0, y, s);
+  environment_.evaluate(s);
+  const auto& names = signal_names();
+  for (const DavemlTrimConfig::Set& set : config_.trim->set) {
+    const auto it = std::find(names.begin(), names.end(), set.signal);
+    if (it == names.end()) throw ConfigError(set.target.path, "unknown simulation signal \"" + set.signal + "\"");
+    Binding& b = binding_of(set.target);
+    const Ref r = resolve(set.target, false);
+    const double per_unit = set.unit ? *daveml_unit_factor(*set.unit)
+                                     : unit_factor_or_throw(models_[r.model].model->variable(r.variable).units,
+                                                            set.target.path, set.target.model + "." + set.target.var);
+    const double value = signal_value(static_cast<int>(it - names.begin()), s, environment_.omega_earth_eci()) / per_unit;
+    if (b.kind == DavemlInputSource::Kind::kConstant) {
+      b.value = value;
+    } else if (b.kind == DavemlInputSource::Kind::kSchedule) {
+      const double shift = value - scheduled(b.schedule, 0.0);
+      for (auto& step : b.schedule) step[1] += shift;
+    } else {
+      throw ConfigError(set.target.path, "not an input wired to a \"value\" or a \"schedule\"");
+    }
   }
 }
 
@@ -424,10 +464,11 @@ void DavemlVehicleSystem::trim() {
   trim_.residual = active_residual();
   trim_.saturated = active.size() < 3;
   for (auto& [b, was] : held) *b = was;
+  apply_trim_sets();
 }
 
 DavemlVehicleSystem::Binding& DavemlVehicleSystem::binding_of(const DavemlVarRef& ref) {
-  const Ref r = resolve(ref);
+  const Ref r = resolve(ref, false);
   for (Binding& b : models_[r.model].bindings) {
     if (b.input == r.variable) return b;
   }

@@ -133,7 +133,9 @@ class DavemlVehicleSystem : public RecordableSystem {
                      std::span<double> ydot) const;
   void evaluate_models(const FlightSignals& s, std::span<const double> y, Values& v) const;
   double get(const Values& v, const Ref& r) const;
-  Ref resolve(const DavemlVarRef& ref) const;
+  /// The variable ref names; ConfigError naming ref.path if there is none,
+  /// or (need_unit) if its file unit is not in the unit table.
+  Ref resolve(const DavemlVarRef& ref, bool need_unit = true) const;
   Binding bind(const Loaded& target, std::size_t input, const DavemlInputSource& src) const;
   std::vector<double> state_with_pitch(double pitch_rad) const;
   /// [rad/s] rotation of the NED frame w.r.t. the Earth at the initial position and velocity, NED axes.
@@ -143,6 +145,10 @@ class DavemlVehicleSystem : public RecordableSystem {
   void add_model_states();
   /// ConfigError for a model input neither wired nor given an initialValue.
   void check_inputs_wired() const;
+  /// Makes the constants that mc names under "inputs" inputs of the model.
+  static void override_constants(DavemlDescription& d, const DavemlModelConfig& mc);
+  /// The trim's "set": trimmed-state signals into inputs.
+  void apply_trim_sets();
   /// The binding of a wired input (ConfigError naming ref.path otherwise).
   Binding& binding_of(const DavemlVarRef& ref);
   Eigen::Vector3d trim_residual(double pitch_rad) const;
