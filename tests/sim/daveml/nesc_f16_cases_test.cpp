@@ -178,10 +178,11 @@ TEST_CASE("the DAVE-ML F-16 flies the 180 s trim cases 11 and 12 inside the sim_
   }
 }
 
-// The autopilot cases fly from configs alone (no case-specific code) and
-// trim to the same accuracy; they do not yet lie inside the cluster (the
-// distances are reported; docs/validation.md records them), so only the run
-// and the trim are checked here.
+// The autopilot cases fly from configs alone (no case-specific code), trim
+// to the same accuracy and must locate their piecewise switches; their
+// distances from the cluster are reported, not checked: 13.2 lies inside but
+// for 5e-8 deg of latitude and longitude, 13.1 and 15 do not yet
+// (docs/validation.md records them).
 TEST_CASE("the DAVE-ML F-16 flies the autopilot cases 13.1, 13.2 and 15 from their configs") {
   for (const F16Case& c : kCases) {
     if (c.in_cluster) continue;
