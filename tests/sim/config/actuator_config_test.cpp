@@ -116,6 +116,8 @@ TEST_CASE("asymmetric stops are read from position_min_rad and position_max_rad"
   CHECK(a[0].rate_limit_rad_s == 1.75);
 }
 
+// Long because it is a table of subcases, one per class of mistake, each a
+// few lines; reading them side by side is the point.
 TEST_CASE("every class of actuator config mistake names its JSON path") {
   SUBCASE("unknown key") {
     json j = valid_section();
