@@ -78,40 +78,10 @@ DavemlError::DavemlError(std::string source, int line, std::string element, std:
 std::string_view math_op_name(MathOp op) {
   // Indexed by the enumerator, in MathOp's declaration order.
   static constexpr std::string_view kNames[] = {
-      "cn",
-      "ci",
-      "plus",
-      "minus",
-      "times",
-      "divide",
-      "power",
-      "abs",
-      "root",
-      "exp",
-      "ln",
-      "log",
-      "floor",
-      "ceiling",
-      "sin",
-      "cos",
-      "tan",
-      "arcsin",
-      "arccos",
-      "arctan",
-      "atan2",
-      "min",
-      "max",
-      "eq",
-      "neq",
-      "lt",
-      "leq",
-      "gt",
-      "geq",
-      "and",
-      "or",
-      "xor",
-      "not",
-      "piecewise"};
+      "cn",     "ci",     "plus",  "minus", "times",   "divide", "power",    "abs", "root",
+      "exp",    "ln",     "log",   "floor", "ceiling", "sin",    "cos",      "tan", "arcsin",
+      "arccos", "arctan", "atan2", "min",   "max",     "eq",     "neq",      "lt",  "leq",
+      "gt",     "geq",    "and",   "or",    "xor",     "not",    "piecewise"};
   static_assert(std::size(kNames) == static_cast<std::size_t>(MathOp::kPiecewise) + 1);
   const auto i = static_cast<std::size_t>(op);
   return i < std::size(kNames) ? kNames[i] : std::string_view("unknown");
@@ -276,7 +246,8 @@ class DavemlModel::Compiler {
     node.has_otherwise = math.has_otherwise;
     node.number = math.number;
     if (math.op == MathOp::kVariable) node.variable = variable_index(math.variable, math.line, "ci");
-    if (math.op == MathOp::kLt || math.op == MathOp::kLeq || math.op == MathOp::kGt || math.op == MathOp::kGeq) {
+    if (math.op == MathOp::kLt || math.op == MathOp::kLeq || math.op == MathOp::kGt ||
+        math.op == MathOp::kGeq) {
       m_.relations_.push_back(Relation{current_variable_, math.line});
       m_.relation_nodes_.push_back(at);
     }
@@ -358,7 +329,7 @@ class DavemlModel::Compiler {
 
   DavemlModel& m_;
   const DavemlDescription& d_;
-  std::size_t current_variable_ = 0;  ///< the variable whose calculation compile_node() is compiling
+  std::size_t current_variable_ = 0;      ///< the variable whose calculation compile_node() is compiling
   std::vector<std::size_t> function_of_;  ///< per variable: the function defining it, or kNone
   std::vector<Mark> state_;
   std::vector<std::size_t> path_;

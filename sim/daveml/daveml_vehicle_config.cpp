@@ -8,20 +8,38 @@
 namespace rlvsim {
 
 std::optional<double> daveml_unit_factor(const std::string& unit) {
-  constexpr double kFt = 0.3048;                  // exact
-  constexpr double kLbf = 4.4482216152605;        // exact
-  constexpr double kSlug = 14.593902937206;       // lbf s^2 / ft
+  constexpr double kFt = 0.3048;             // exact
+  constexpr double kLbf = 4.4482216152605;   // exact
+  constexpr double kSlug = 14.593902937206;  // lbf s^2 / ft
   constexpr double kDeg = std::numbers::pi / 180.0;
-  constexpr double kKnot = 1852.0 / 3600.0;       // exact
+  constexpr double kKnot = 1852.0 / 3600.0;  // exact
   static const std::map<std::string, double> kTable = {
-      {"m", 1.0}, {"m_s", 1.0}, {"rad", 1.0}, {"rad_s", 1.0}, {"s", 1.0}, {"kg", 1.0}, {"N", 1.0},
-      {"nd", 1.0}, {"pct", 1.0}, {"frac", 1.0},
-      {"ft", kFt}, {"ft_s", kFt}, {"ft2", kFt * kFt}, {"ft_s2", kFt},
-      {"deg", kDeg}, {"deg_s", kDeg},
-      {"kt", kKnot}, {"nmi_h", kKnot},
-      {"slug", kSlug}, {"slugft2", kSlug * kFt * kFt}, {"slug_ft2", kSlug * kFt * kFt},
-      {"lbf", kLbf}, {"ftlbf", kLbf * kFt}, {"ft_lbf", kLbf * kFt},
-      {"lbf_ft2", kLbf / (kFt * kFt)}, {"psf", kLbf / (kFt * kFt)},
+      {"m", 1.0},
+      {"m_s", 1.0},
+      {"rad", 1.0},
+      {"rad_s", 1.0},
+      {"s", 1.0},
+      {"kg", 1.0},
+      {"N", 1.0},
+      {"nd", 1.0},
+      {"pct", 1.0},
+      {"frac", 1.0},
+      {"ft", kFt},
+      {"ft_s", kFt},
+      {"ft2", kFt * kFt},
+      {"ft_s2", kFt},
+      {"deg", kDeg},
+      {"deg_s", kDeg},
+      {"kt", kKnot},
+      {"nmi_h", kKnot},
+      {"slug", kSlug},
+      {"slugft2", kSlug * kFt * kFt},
+      {"slug_ft2", kSlug * kFt * kFt},
+      {"lbf", kLbf},
+      {"ftlbf", kLbf * kFt},
+      {"ft_lbf", kLbf * kFt},
+      {"lbf_ft2", kLbf / (kFt * kFt)},
+      {"psf", kLbf / (kFt * kFt)},
   };
   const auto it = kTable.find(unit);
   if (it == kTable.end()) return std::nullopt;
@@ -39,7 +57,8 @@ DavemlInputSource parse_source(const ConfigNode& n) {
     s.signal = n.string("signal");
     if (n.has("unit")) {
       s.unit = n.string("unit");
-      if (!daveml_unit_factor(*s.unit)) throw ConfigError(n.path() + "/unit", "unknown unit \"" + *s.unit + "\"");
+      if (!daveml_unit_factor(*s.unit))
+        throw ConfigError(n.path() + "/unit", "unknown unit \"" + *s.unit + "\"");
     }
   } else if (n.has("model")) {
     n.expect_only({"model", "var"});
@@ -74,10 +93,11 @@ std::array<DavemlVarRef, N> var_refs(const std::string& model, const ConfigNode&
   std::array<DavemlVarRef, N> out;
   const std::vector<std::string> names = n.string_array(key);
   if (names.size() != N) {
-    throw ConfigError(n.path() + "/" + key, "expected " + std::to_string(N) + " varIDs, got " +
-                                                std::to_string(names.size()));
+    throw ConfigError(n.path() + "/" + key,
+                      "expected " + std::to_string(N) + " varIDs, got " + std::to_string(names.size()));
   }
-  for (std::size_t i = 0; i < N; ++i) out[i] = DavemlVarRef{model, names[i], n.path() + "/" + key + "/" + std::to_string(i)};
+  for (std::size_t i = 0; i < N; ++i)
+    out[i] = DavemlVarRef{model, names[i], n.path() + "/" + key + "/" + std::to_string(i)};
   return out;
 }
 
@@ -116,10 +136,12 @@ DavemlTrimConfig parse_trim(const ConfigNode& n) {
   DavemlTrimConfig t;
   const std::vector<std::string> names = n.string_array("controls");
   if (names.size() != 2) throw ConfigError(n.path() + "/controls", "expected two \"<model>.<varID>\" names");
-  for (std::size_t i = 0; i < 2; ++i) t.controls[i] = dotted_ref(names[i], n.path() + "/controls/" + std::to_string(i));
+  for (std::size_t i = 0; i < 2; ++i)
+    t.controls[i] = dotted_ref(names[i], n.path() + "/controls/" + std::to_string(i));
   if (n.has("hold")) {
     const ConfigNode hold = n.object("hold");
-    for (const auto& key : hold.keys()) t.hold.emplace_back(dotted_ref(key, hold.path() + "/" + key), hold.number(key));
+    for (const auto& key : hold.keys())
+      t.hold.emplace_back(dotted_ref(key, hold.path() + "/" + key), hold.number(key));
   }
   if (n.has("set")) {
     const ConfigNode set = n.object("set");
@@ -132,7 +154,8 @@ DavemlTrimConfig parse_trim(const ConfigNode& n) {
         o.expect_only({"signal", "unit"});
         s.signal = o.string("signal");
         if (o.has("unit")) s.unit = o.string("unit");
-        if (s.unit && !daveml_unit_factor(*s.unit)) throw ConfigError(o.path() + "/unit", "unknown unit \"" + *s.unit + "\"");
+        if (s.unit && !daveml_unit_factor(*s.unit))
+          throw ConfigError(o.path() + "/unit", "unknown unit \"" + *s.unit + "\"");
       }
       t.set.push_back(s);
     }
@@ -150,14 +173,16 @@ DavemlVehicleConfig parse_daveml_vehicle(const nlohmann::json& root, const std::
   // section must not hold one, and a massless placeholder without aero fills
   // the key parse_config() requires (its mass and inertia are never read).
   const ConfigNode sim = top.object("sim");
-  if (sim.has("vehicle")) throw ConfigError(sim.path() + "/vehicle", "the vehicle is /daveml_vehicle: remove this key");
+  if (sim.has("vehicle"))
+    throw ConfigError(sim.path() + "/vehicle", "the vehicle is /daveml_vehicle: remove this key");
   nlohmann::json sim_json = sim.json();
   sim_json["vehicle"] = {{"mass_kg", 1.0},
                          {"inertia_kg_m2", {{"Ixx", 1.0}, {"Iyy", 1.0}, {"Izz", 1.0}}},
                          {"aero", {{"model", "none"}}}};
   c.sim = parse_config(sim_json, base_directory);
   const ConfigNode n = top.object("daveml_vehicle");
-  n.expect_only({"models", "aero_coefficients", "forces", "mass_properties", "states", "initial_rates", "trim"});
+  n.expect_only(
+      {"models", "aero_coefficients", "forces", "mass_properties", "states", "initial_rates", "trim"});
   for (const ConfigNode& m : n.array_of_objects("models")) c.models.push_back(parse_model(m, base_directory));
   if (const auto a = n.optional_child("aero_coefficients")) {
     const ConfigNode ac = n.object("aero_coefficients");

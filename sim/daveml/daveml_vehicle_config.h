@@ -68,17 +68,17 @@ struct DavemlInputSource {
   /// kState: set by a "states" entry, never written under "inputs".
   enum class Kind { kSignal, kModelOutput, kConstant, kSchedule, kState };
   Kind kind = Kind::kConstant;
-  std::string signal;                                  ///< kSignal: simulation signal name
-  std::optional<std::string> unit;                     ///< kSignal: overrides the file's unit
-  std::string model, var;                              ///< kModelOutput
-  double value = 0.0;                                  ///< kConstant, model units
-  std::vector<std::array<double, 2>> schedule;         ///< kSchedule: (t [s], value), t increasing
-  std::string path;                                    ///< JSON pointer, for errors
+  std::string signal;                           ///< kSignal: simulation signal name
+  std::optional<std::string> unit;              ///< kSignal: overrides the file's unit
+  std::string model, var;                       ///< kModelOutput
+  double value = 0.0;                           ///< kConstant, model units
+  std::vector<std::array<double, 2>> schedule;  ///< kSchedule: (t [s], value), t increasing
+  std::string path;                             ///< JSON pointer, for errors
 };
 
 struct DavemlModelConfig {
   std::string name;
-  std::string file;  ///< resolved against the config file's directory
+  std::string file;                                 ///< resolved against the config file's directory
   std::map<std::string, DavemlInputSource> inputs;  ///< by varID
   std::string path;
 };
@@ -111,10 +111,10 @@ struct DavemlMassProperties {
 /// a model input and whose derivative is a model variable, both in the
 /// input's file unit (per second for the derivative).
 struct DavemlStateConfig {
-  std::string name;          ///< state block name
-  DavemlVarRef input;        ///< the input that reads the state
-  DavemlVarRef derivative;   ///< its time derivative
-  double initial = 0.0;      ///< [input unit] value at t = 0
+  std::string name;                  ///< state block name
+  DavemlVarRef input;                ///< the input that reads the state
+  DavemlVarRef derivative;           ///< its time derivative
+  double initial = 0.0;              ///< [input unit] value at t = 0
   double absolute_tolerance = 1e-8;  ///< [input unit] CVODE's per-component tolerance
   std::string path;
 };

@@ -13,6 +13,8 @@ namespace {
 
 constexpr double kSeaLevelDensity_kg_m3 = 1.225;  // US 1976, the definition of equivalent airspeed
 
+// One signal a line, in the order of the header's list (a table, kept so).
+// clang-format off
 const std::vector<std::string>& signal_names() {
   static const std::vector<std::string> kNames = {
       "true_airspeed", "equivalent_airspeed", "alpha", "beta", "mach", "dynamic_pressure", "altitude",
@@ -39,6 +41,7 @@ double signal_value(int i, const FlightSignals& s, const Eigen::Vector3d& omega_
     default: return (s.omega_body - s.C_eci_to_body * omega_earth_eci)[i - 15];
   }
 }
+// clang-format on
 
 double unit_factor_or_throw(const std::string& unit, const std::string& path, const std::string& what) {
   const auto f = daveml_unit_factor(unit);
@@ -66,12 +69,13 @@ DavemlVehicleSystem::Binding DavemlVehicleSystem::bind(const Loaded& target, std
   if (src.kind == DavemlInputSource::Kind::kSignal) {
     const auto& names = signal_names();
     const auto it = std::find(names.begin(), names.end(), src.signal);
-    if (it == names.end()) throw ConfigError(src.path + "/signal", "unknown simulation signal \"" + src.signal + "\"");
+    if (it == names.end())
+      throw ConfigError(src.path + "/signal", "unknown simulation signal \"" + src.signal + "\"");
     b.signal = static_cast<int>(it - names.begin());
     const std::string& file_unit = target.model->variable(input).units;
     b.si_per_unit = src.unit ? *daveml_unit_factor(*src.unit)
-                             : unit_factor_or_throw(file_unit, src.path, target.name + "." +
-                                                                             target.model->variable(input).var_id);
+                             : unit_factor_or_throw(file_unit, src.path,
+                                                    target.name + "." + target.model->variable(input).var_id);
   } else if (src.kind == DavemlInputSource::Kind::kModelOutput) {
     const Ref r = resolve(DavemlVarRef{src.model, src.var, src.path});
     b.model = r.model;
@@ -83,8 +87,10 @@ DavemlVehicleSystem::Binding DavemlVehicleSystem::bind(const Loaded& target, std
 DavemlVehicleSystem::Ref DavemlVehicleSystem::resolve(const DavemlVarRef& ref, bool need_unit) const {
   Ref r;
   if (ref.var.empty()) return r;
-  const auto m = std::find_if(models_.begin(), models_.end(), [&](const Loaded& l) { return l.name == ref.model; });
-  if (m == models_.end()) throw ConfigError(ref.path, "no model \"" + ref.model + "\" listed before this point");
+  const auto m =
+      std::find_if(models_.begin(), models_.end(), [&](const Loaded& l) { return l.name == ref.model; });
+  if (m == models_.end())
+    throw ConfigError(ref.path, "no model \"" + ref.model + "\" listed before this point");
   const auto i = m->model->find(ref.var);
   if (!i) throw ConfigError(ref.path, "model \"" + ref.model + "\" has no variable \"" + ref.var + "\"");
   r.model = static_cast<std::size_t>(m - models_.begin());
@@ -114,13 +120,15 @@ DavemlVehicleSystem::DavemlVehicleSystem(const DavemlVehicleConfig& config)
     for (const auto& [var, src] : mc.inputs) {
       const auto i = l.model->find(var);
       if (!i || !l.model->variable(*i).is_input) {
-        throw ConfigError(src.path, "model \"" + mc.name + "\" (" + mc.file + ") has no input \"" + var + "\"");
+        throw ConfigError(src.path,
+                          "model \"" + mc.name + "\" (" + mc.file + ") has no input \"" + var + "\"");
       }
       l.bindings.push_back(bind(l, *i, src));
     }
     for (const DavemlModel::Relation& r : l.model->relations()) {
-      events_.push_back(EventSpec{mc.name + "." + l.model->variable(r.variable).var_id + "@" + std::to_string(r.line),
-                                  EventDirection::kEither});
+      events_.push_back(
+          EventSpec{mc.name + "." + l.model->variable(r.variable).var_id + "@" + std::to_string(r.line),
+                    EventDirection::kEither});
     }
     models_.push_back(std::move(l));
   }
@@ -155,9 +163,12 @@ void DavemlVehicleSystem::add_model_states() {
   for (const DavemlStateConfig& sc : config_.states) {
     const Ref input = resolve(sc.input);
     Loaded& l = models_[input.model];
-    if (!l.model->variable(input.variable).is_input) throw ConfigError(sc.path + "/input", "not an input of the model");
-    if (std::any_of(l.bindings.begin(), l.bindings.end(), [&](const Binding& b) { return b.input == input.variable; })) {
-      throw ConfigError(sc.path + "/input", "already wired under /daveml_vehicle/models: a state input is the state's only");
+    if (!l.model->variable(input.variable).is_input)
+      throw ConfigError(sc.path + "/input", "not an input of the model");
+    if (std::any_of(l.bindings.begin(), l.bindings.end(),
+                    [&](const Binding& b) { return b.input == input.variable; })) {
+      throw ConfigError(sc.path + "/input",
+                        "already wired under /daveml_vehicle/models: a state input is the state's only");
     }
     ModelState st;
     st.block = layout_.add_block(sc.name, 1, l.model->variable(input.variable).units, sc.absolute_tolerance);
@@ -189,13 +200,16 @@ void DavemlVehicleSystem::apply_trim_sets() {
   const auto& names = signal_names();
   for (const DavemlTrimConfig::Set& set : config_.trim->set) {
     const auto it = std::find(names.begin(), names.end(), set.signal);
-    if (it == names.end()) throw ConfigError(set.target.path, "unknown simulation signal \"" + set.signal + "\"");
+    if (it == names.end())
+      throw ConfigError(set.target.path, "unknown simulation signal \"" + set.signal + "\"");
     Binding& b = binding_of(set.target);
     const Ref r = resolve(set.target, false);
-    const double per_unit = set.unit ? *daveml_unit_factor(*set.unit)
-                                     : unit_factor_or_throw(models_[r.model].model->variable(r.variable).units,
-                                                            set.target.path, set.target.model + "." + set.target.var);
-    const double value = signal_value(static_cast<int>(it - names.begin()), s, environment_.omega_earth_eci()) / per_unit;
+    const double per_unit =
+        set.unit ? *daveml_unit_factor(*set.unit)
+                 : unit_factor_or_throw(models_[r.model].model->variable(r.variable).units, set.target.path,
+                                        set.target.model + "." + set.target.var);
+    const double value =
+        signal_value(static_cast<int>(it - names.begin()), s, environment_.omega_earth_eci()) / per_unit;
     if (b.kind == DavemlInputSource::Kind::kConstant) {
       b.value = value;
     } else if (b.kind == DavemlInputSource::Kind::kSchedule) {
@@ -212,10 +226,12 @@ void DavemlVehicleSystem::check_inputs_wired() const {
     const Loaded& l = models_[m];
     const std::vector<double> defaults = l.model->initial_values();
     for (std::size_t i : l.model->inputs()) {
-      const bool bound = std::any_of(l.bindings.begin(), l.bindings.end(), [&](const Binding& b) { return b.input == i; });
+      const bool bound =
+          std::any_of(l.bindings.begin(), l.bindings.end(), [&](const Binding& b) { return b.input == i; });
       if (!bound && std::isnan(defaults[i])) {
-        throw ConfigError(config_.models[m].path + "/inputs", "input \"" + l.model->variable(i).var_id +
-                                                                  "\" has no initialValue in the file: wire it");
+        throw ConfigError(
+            config_.models[m].path + "/inputs",
+            "input \"" + l.model->variable(i).var_id + "\" has no initialValue in the file: wire it");
       }
     }
   }
@@ -225,7 +241,8 @@ double DavemlVehicleSystem::get(const Values& v, const Ref& r) const {
   return r.none ? 0.0 : v[r.model][r.variable] * r.si_per_unit;
 }
 
-void DavemlVehicleSystem::evaluate_models(const FlightSignals& s, std::span<const double> y, Values& v) const {
+void DavemlVehicleSystem::evaluate_models(const FlightSignals& s, std::span<const double> y,
+                                          Values& v) const {
   v.resize(models_.size());
   for (std::size_t m = 0; m < models_.size(); ++m) {
     const Loaded& l = models_[m];
@@ -233,11 +250,21 @@ void DavemlVehicleSystem::evaluate_models(const FlightSignals& s, std::span<cons
     for (const Binding& b : l.bindings) {
       double& x = v[m][b.input];
       switch (b.kind) {
-        case DavemlInputSource::Kind::kSignal: x = signal_value(b.signal, s, environment_.omega_earth_eci()) / b.si_per_unit; break;
-        case DavemlInputSource::Kind::kModelOutput: x = v[b.model][b.variable]; break;
-        case DavemlInputSource::Kind::kConstant: x = b.value; break;
-        case DavemlInputSource::Kind::kSchedule: x = scheduled(b.schedule, s.t); break;
-        case DavemlInputSource::Kind::kState: x = y[b.state]; break;
+        case DavemlInputSource::Kind::kSignal:
+          x = signal_value(b.signal, s, environment_.omega_earth_eci()) / b.si_per_unit;
+          break;
+        case DavemlInputSource::Kind::kModelOutput:
+          x = v[b.model][b.variable];
+          break;
+        case DavemlInputSource::Kind::kConstant:
+          x = b.value;
+          break;
+        case DavemlInputSource::Kind::kSchedule:
+          x = scheduled(b.schedule, s.t);
+          break;
+        case DavemlInputSource::Kind::kState:
+          x = y[b.state];
+          break;
       }
     }
     l.model->evaluate(v[m]);
@@ -282,7 +309,8 @@ RhsStatus DavemlVehicleSystem::evaluate(double t, std::span<const double> y, Fli
   inertia.inverse_inertia_1_kg_m2 = inertia.inertia_kg_m2.inverse();
   rigid_.position_eci.vec<3>(ydot) = s.v_eci;
   rigid_.velocity_eci.vec<3>(ydot) = s.C_eci_to_body.transpose() * s.specific_force_body + s.a_grav_eci;
-  rigid_.q_eci_to_body.vec<4>(ydot) = attitude_rate(q_raw, s.omega_body, config_.sim.quaternion_norm_gain_1_s);
+  rigid_.q_eci_to_body.vec<4>(ydot) =
+      attitude_rate(q_raw, s.omega_body, config_.sim.quaternion_norm_gain_1_s);
   rigid_.omega_body.vec<3>(ydot) = angular_acceleration_body(inertia, s.omega_body, s.M_total_cm_body);
   rigid_.mass.scalar(ydot) = 0.0;
   for (const ModelState& st : states_) st.block.scalar(ydot) = v[st.derivative.model][st.derivative.variable];
@@ -358,7 +386,8 @@ std::vector<double> DavemlVehicleSystem::state_with_pitch(double pitch_rad) cons
     omega_body += C_eci_to_body * omega_earth_eci;
   }
   rigid_.position_eci.vec<3>(ys) = r_eci;
-  rigid_.velocity_eci.vec<3>(ys) = C_eci_to_ned.transpose() * ic.velocity_ned_m_s + omega_earth_eci.cross(r_eci);
+  rigid_.velocity_eci.vec<3>(ys) =
+      C_eci_to_ned.transpose() * ic.velocity_ned_m_s + omega_earth_eci.cross(r_eci);
   rigid_.q_eci_to_body.vec<4>(ys) = quaternion_from_dcm(C_eci_to_body);
   rigid_.omega_body.vec<3>(ys) = omega_body;
   // The mass: the mass-properties model does not depend on the flight state here.
@@ -391,7 +420,8 @@ Eigen::Vector3d DavemlVehicleSystem::trim_residual(double pitch_rad) const {
   };
   const FlightSignals plus = signals_at(kStep_s), minus = signals_at(-kStep_s);
   return {(plus.air.airspeed_m_s - minus.air.airspeed_m_s) / (2 * kStep_s),
-          -(plus.v_ned.z() - minus.v_ned.z()) / (2 * kStep_s), rigid_.omega_body.vec<3>(std::span<const double>(ydot)).y()};
+          -(plus.v_ned.z() - minus.v_ned.z()) / (2 * kStep_s),
+          rigid_.omega_body.vec<3>(std::span<const double>(ydot)).y()};
 }
 
 void DavemlVehicleSystem::trim() {
@@ -404,7 +434,8 @@ void DavemlVehicleSystem::trim() {
   Binding* controls[2] = {&binding_of(config_.trim->controls[0]), &binding_of(config_.trim->controls[1])};
   for (Binding* c : controls) {
     if (c->kind != DavemlInputSource::Kind::kConstant) {
-      throw ConfigError(config_.trim->controls[c == controls[0] ? 0 : 1].path, "not an input wired to a \"value\"");
+      throw ConfigError(config_.trim->controls[c == controls[0] ? 0 : 1].path,
+                        "not an input wired to a \"value\"");
     }
   }
   std::vector<std::pair<Binding*, Binding>> held;  // the binding and what it was
@@ -420,8 +451,9 @@ void DavemlVehicleSystem::trim() {
     return trim_residual(x[2]);
   };
   constexpr double kPerturbation = 1e-6;  // unknowns are O(0.1) in model units and radians
-  constexpr double kTolerance = 1e-10;    // [m/s^2], [rad/s^2]: 1e-10 m/s^2 moves the altitude 1.6e-6 m in 180 s
-  constexpr double kSaturated = 1e-12;    // |column|: the control moves nothing
+  constexpr double kTolerance =
+      1e-10;  // [m/s^2], [rad/s^2]: 1e-10 m/s^2 moves the altitude 1.6e-6 m in 180 s
+  constexpr double kSaturated = 1e-12;  // |column|: the control moves nothing
   Eigen::Vector3d x(controls[0]->value, controls[1]->value, pitch_rad_);
   Eigen::Vector3d x_previous = x;
   Eigen::Vector3d r = residual(x);

@@ -81,7 +81,9 @@ class DavemlVehicleSystem : public RecordableSystem {
   /// models (DavemlModel::relations(): g = a - b, either direction), whose
   /// crossing switches a piecewise: the integrator restarts there.
   const std::vector<EventSpec>& events() const override { return events_; }
-  bool event_enabled(std::size_t i) const override { return i > 0 || config_.sim.stop.ground_altitude_m.has_value(); }
+  bool event_enabled(std::size_t i) const override {
+    return i > 0 || config_.sim.stop.ground_altitude_m.has_value();
+  }
   void event_functions(double t, std::span<const double> y, std::span<double> g) const override;
   EventAction handle_event(std::size_t i, double, std::span<double>) override {
     return i == 0 ? EventAction::kStop : EventAction::kResetState;
@@ -90,13 +92,14 @@ class DavemlVehicleSystem : public RecordableSystem {
   /// Every flight signal at (t, y) (loads included).
   FlightSignals flight_signals(double t, std::span<const double> y) const;
   /// Value of a model variable at (t, y), in the model's units.
-  double model_value(double t, std::span<const double> y, const std::string& model, const std::string& var) const;
+  double model_value(double t, std::span<const double> y, const std::string& model,
+                     const std::string& var) const;
   /// The trimmed constants and pitch (after construction with "trim").
   struct TrimResult {
     double control[2] = {0.0, 0.0};  ///< model units
     double pitch_rad = 0.0;
-    double residual = 0.0;           ///< max |residual| solved for, last iteration (SI)
-    bool saturated = false;          ///< a control saturated and gave up its residual
+    double residual = 0.0;   ///< max |residual| solved for, last iteration (SI)
+    bool saturated = false;  ///< a control saturated and gave up its residual
     int iterations = 0;
   };
   const TrimResult& trim_result() const { return trim_; }
@@ -110,7 +113,7 @@ class DavemlVehicleSystem : public RecordableSystem {
     std::size_t model = 0, variable = 0;  ///< kModelOutput
     double value = 0.0;                   ///< kConstant
     std::vector<std::array<double, 2>> schedule;
-    std::size_t state = 0;                ///< kState: index in y
+    std::size_t state = 0;  ///< kState: index in y
   };
 
   struct Loaded {

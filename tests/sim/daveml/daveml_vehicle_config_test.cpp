@@ -43,12 +43,14 @@ TEST_CASE("the unit table converts the F-16 files' units exactly") {
 }
 
 TEST_CASE("every wiring mistake of a DAVE-ML vehicle names its JSON path") {
-  RLVSIM_SKIP_WITHOUT_SHARED(std::string(RLVSIM_SHARED_DIR) + "/validation/nesc/All_models/F16_package/F16_S119_source/F16_aero.dml");
+  RLVSIM_SKIP_WITHOUT_SHARED(std::string(RLVSIM_SHARED_DIR) +
+                             "/validation/nesc/All_models/F16_package/F16_S119_source/F16_aero.dml");
   CHECK(error_of(base_config()).empty());
   SUBCASE("an unknown simulation signal") {
     auto j = base_config();
     model(j, 1)["inputs"]["vt"] = {{"signal", "airspeed"}};
-    CHECK(error_of(j) == "config error: /daveml_vehicle/models/1/inputs/vt/signal: unknown simulation signal \"airspeed\"");
+    CHECK(error_of(j) ==
+          "config error: /daveml_vehicle/models/1/inputs/vt/signal: unknown simulation signal \"airspeed\"");
   }
   SUBCASE("a variable that is not an input of the model") {
     auto j = base_config();
@@ -59,7 +61,8 @@ TEST_CASE("every wiring mistake of a DAVE-ML vehicle names its JSON path") {
     auto j = base_config();
     model(j, 1)["inputs"].erase("vt");
     CHECK(error_of(j) ==
-          "config error: /daveml_vehicle/models/1/inputs: input \"vt\" has no initialValue in the file: wire it");
+          "config error: /daveml_vehicle/models/1/inputs: input \"vt\" has no initialValue in the file: wire "
+          "it");
   }
   SUBCASE("a model output read before its model is evaluated") {
     auto j = base_config();
@@ -70,7 +73,8 @@ TEST_CASE("every wiring mistake of a DAVE-ML vehicle names its JSON path") {
   SUBCASE("a load component that the model does not have") {
     auto j = base_config();
     j["daveml_vehicle"]["aero_coefficients"]["force"][0] = "CX";
-    CHECK(error_of(j) == "config error: /daveml_vehicle/aero_coefficients/force/0: model \"aero\" has no variable \"CX\"");
+    CHECK(error_of(j) ==
+          "config error: /daveml_vehicle/aero_coefficients/force/0: model \"aero\" has no variable \"CX\"");
   }
   SUBCASE("a trim control wired to a signal") {
     auto j = base_config();
@@ -85,6 +89,7 @@ TEST_CASE("every wiring mistake of a DAVE-ML vehicle names its JSON path") {
   SUBCASE("a schedule whose times do not increase") {
     auto j = base_config();
     model(j, 0)["inputs"]["altCmd"] = {{"schedule", {{5.0, 1.0}, {5.0, 2.0}}}};
-    CHECK(error_of(j) == "config error: /daveml_vehicle/models/0/inputs/altCmd/schedule/1: times must increase");
+    CHECK(error_of(j) ==
+          "config error: /daveml_vehicle/models/0/inputs/altCmd/schedule/1: times must increase");
   }
 }

@@ -74,7 +74,8 @@ TEST_CASE("a model state integrates its DAVE-ML derivative: a first-order lag re
   std::vector<double> y = system.initial_state();
   CHECK(lag.scalar(std::span<const double>(y)) == 0.0);
   LastRow sink;
-  const rlvsim::RunResult r = rlvsim::make_integrator(config.sim.solver)->integrate(system, 0.0, y, 2.0, sink);
+  const rlvsim::RunResult r =
+      rlvsim::make_integrator(config.sim.solver)->integrate(system, 0.0, y, 2.0, sink);
   REQUIRE_MESSAGE(r.success, r.message);
   REQUIRE(sink.t_ == doctest::Approx(2.0));
   const double x = lag.scalar(std::span<const double>(sink.y_));
@@ -89,7 +90,8 @@ TEST_CASE("a state input that is also wired under inputs is refused with its JSO
     rlvsim::DavemlVehicleSystem system(rlvsim::parse_daveml_vehicle(j, kDir));
     FAIL("no error");
   } catch (const rlvsim::ConfigError& e) {
-    CHECK(std::string(e.what()) == "config error: /daveml_vehicle/states/0/input: already wired under "
-                                   "/daveml_vehicle/models: a state input is the state's only");
+    CHECK(std::string(e.what()) ==
+          "config error: /daveml_vehicle/states/0/input: already wired under "
+          "/daveml_vehicle/models: a state input is the state's only");
   }
 }

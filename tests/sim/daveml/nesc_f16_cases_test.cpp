@@ -59,9 +59,12 @@ const Quantity kQuantities[] = {
     {"eulerAngle_deg_Roll", 0.001, true, [](const FlightSignals& s) { return s.euler_ned.x() / kDeg; }},
     {"eulerAngle_deg_Pitch", 0.001, true, [](const FlightSignals& s) { return s.euler_ned.y() / kDeg; }},
     {"eulerAngle_deg_Yaw", 0.001, true, [](const FlightSignals& s) { return s.euler_ned.z() / kDeg; }},
-    {"bodyAngularRateWrtEi_deg_s_Roll", 0.001, false, [](const FlightSignals& s) { return s.omega_body.x() / kDeg; }},
-    {"bodyAngularRateWrtEi_deg_s_Pitch", 0.001, false, [](const FlightSignals& s) { return s.omega_body.y() / kDeg; }},
-    {"bodyAngularRateWrtEi_deg_s_Yaw", 0.001, false, [](const FlightSignals& s) { return s.omega_body.z() / kDeg; }},
+    {"bodyAngularRateWrtEi_deg_s_Roll", 0.001, false,
+     [](const FlightSignals& s) { return s.omega_body.x() / kDeg; }},
+    {"bodyAngularRateWrtEi_deg_s_Pitch", 0.001, false,
+     [](const FlightSignals& s) { return s.omega_body.y() / kDeg; }},
+    {"bodyAngularRateWrtEi_deg_s_Yaw", 0.001, false,
+     [](const FlightSignals& s) { return s.omega_body.z() / kDeg; }},
     {"latitude_deg", 2e-7, true, [](const FlightSignals& s) { return s.geodetic.latitude_rad / kDeg; }},
     {"longitude_deg", 2e-7, true, [](const FlightSignals& s) { return s.geodetic.longitude_rad / kDeg; }},
 };
@@ -71,7 +74,7 @@ struct F16Case {
   const char* config;  ///< validation/nesc/<config>
   const char* folder;
   std::vector<double> times;  ///< comparison times [s]
-  bool in_cluster;             ///< whether the test requires the cluster
+  bool in_cluster;            ///< whether the test requires the cluster
   /// A piecewise switch the run must locate as an event ("" for none).
   const char* located_event = "";
 };
@@ -79,14 +82,26 @@ struct F16Case {
 const F16Case kCases[] = {
     {"11", "atmos_11_f16.json", "Atmos_11_TrimCheckSubsonicF16", {0, 30, 60, 90, 120, 150, 180}, true},
     {"12", "atmos_12_f16.json", "Atmos_12_TrimCheckSupersonicF16", {0, 30, 60, 90, 120, 150, 180}, true},
-        // The autopilot's climb command takes the power lever past MIL (50 pct):
+    // The autopilot's climb command takes the power lever past MIL (50 pct):
     // F16_prop.dml's "PWR < MIL_PWR" (line 139) switches the thrust law.
-    {"13p1", "atmos_13p1_f16.json", "Atmos_13p1_SubsonicAltitudeChangeF16", {0, 5, 7.5, 10, 12.5, 15, 20}, false,
+    {"13p1",
+     "atmos_13p1_f16.json",
+     "Atmos_13p1_SubsonicAltitudeChangeF16",
+     {0, 5, 7.5, 10, 12.5, 15, 20},
+     false,
      "prop.FEX@139"},
-    {"13p2", "atmos_13p2_f16.json", "Atmos_13p2_SubsonicAirspeedChangeF16", {0, 5, 7.5, 10, 12.5, 15, 20}, false},
+    {"13p2",
+     "atmos_13p2_f16.json",
+     "Atmos_13p2_SubsonicAirspeedChangeF16",
+     {0, 5, 7.5, 10, 12.5, 15, 20},
+     false},
     // Circling the pole crosses the prime meridian: F16_gnc.dml's test
     // "ownshipE_deg > 0" (line 374) switches its longitude-from-target formula.
-    {"15", "atmos_15_f16.json", "Atmos_15_CircleNorthPole", {0, 30, 60, 90, 120, 150, 180}, false,
+    {"15",
+     "atmos_15_f16.json",
+     "Atmos_15_CircleNorthPole",
+     {0, 30, 60, 90, 120, 150, 180},
+     false,
      "control.degEFromTgt@374"},
 };
 
@@ -107,7 +122,8 @@ class Sampler : public rlvsim::OutputSink {
   /// "name: count (first at t s)" per located event.
   std::string events() const {
     std::ostringstream out;
-    for (const auto& [name, e] : events_) out << " " << name << ": " << e.first << " (first at t = " << e.second << " s)";
+    for (const auto& [name, e] : events_)
+      out << " " << name << ": " << e.first << " (first at t = " << e.second << " s)";
     return out.str();
   }
   bool located(const std::string& name) const { return events_.count(name) != 0; }
@@ -131,10 +147,12 @@ void fly_and_compare(const F16Case& c, bool check) {
   RLVSIM_SKIP_WITHOUT_SHARED(dir + "_sim_04.csv");
   RLVSIM_SKIP_WITHOUT_SHARED(dir + "_sim_05.csv");
   const rlvsim::NescReference sim04(dir + "_sim_04.csv"), sim05(dir + "_sim_05.csv");
-  const auto config = rlvsim::load_daveml_vehicle_file(std::string(RLVSIM_SOURCE_DIR) + "/validation/nesc/" + c.config);
+  const auto config =
+      rlvsim::load_daveml_vehicle_file(std::string(RLVSIM_SOURCE_DIR) + "/validation/nesc/" + c.config);
   DavemlVehicleSystem system(config);
-  INFO("trim: controls " << system.trim_result().control[0] << ", " << system.trim_result().control[1] << ", pitch "
-                         << system.trim_result().pitch_rad / kDeg << " deg, residual " << system.trim_result().residual);
+  INFO("trim: controls " << system.trim_result().control[0] << ", " << system.trim_result().control[1]
+                         << ", pitch " << system.trim_result().pitch_rad / kDeg << " deg, residual "
+                         << system.trim_result().residual);
   CHECK(system.trim_result().residual < 1e-9);
   std::vector<double> y = system.initial_state();
   Sampler sampler(system, c.times);
@@ -156,7 +174,8 @@ void fly_and_compare(const F16Case& c, bool check) {
       const double b = a + wrap(sim05.at(q.column, t) - a, q.angle);
       const double mid = 0.5 * (a + b), half = 0.5 * std::abs(a - b);
       const double out = std::max(0.0, std::abs(wrap(ours - mid, q.angle)) - half);
-      INFO(std::string(q.column) << " at t = " << t << " s: ours " << ours << ", sim_04 " << a << ", sim_05 " << b);
+      INFO(std::string(q.column) << " at t = " << t << " s: ours " << ours << ", sim_04 " << a << ", sim_05 "
+                                 << b);
       if (check) CHECK(out <= q.floor);
       if (out >= worst_out) {
         worst_out = out;
