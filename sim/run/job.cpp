@@ -18,6 +18,8 @@
 #include "rlvsim/default_config.h"
 #include "sim/config/gnc_config.h"
 #include "sim/config/mission_config.h"
+#include "sim/daveml/daveml_vehicle_config.h"
+#include "sim/daveml/daveml_vehicle_system.h"
 #include "sim/mission/mission_system.h"
 #include "sim/mission/point_mass_mission.h"
 #include "sim/run/signal_selection.h"
@@ -97,6 +99,10 @@ void check_free_space(const std::string& output_path, const SimConfig& config,
 }
 
 }  // namespace
+
+bool is_daveml_vehicle_config(const nlohmann::json& config) {
+  return config.is_object() && config.contains("daveml_vehicle");
+}
 
 std::unique_ptr<RecordableSystem> make_system(const SimConfig& config) {
   try {
@@ -189,10 +195,22 @@ std::optional<PreparedJob> prepare_job(const nlohmann::json& config_in, const st
                                        const JobOptions& options, std::ostream& log, JobResult& result) {
   PreparedJob job;
   try {
-    const nlohmann::json as_run = apply_overrides(config_in, options.overrides);
-    job.config = parse_config(as_run, base_directory);
-    if (options.overrides.ascent_steering_file) override_ascent_steering(job.config, *options.overrides.ascent_steering_file);
-    job.system = make_system(job.config);  // reads data files
+    if (is_daveml_vehicle_config(config_in)) {
+      // A vehicle assembled from DAVE-ML models (sim/daveml): the run options
+      // live in its "sim" section, so the overrides apply there.
+      nlohmann::json as_run = config_in;
+      if (as_run.contains("sim")) as_run["sim"] = apply_overrides(as_run["sim"], options.overrides);
+      const DavemlVehicleConfig vehicle = parse_daveml_vehicle(as_run, base_directory);
+      job.config = vehicle.sim;
+      job.config.source = as_run;
+      if (options.overrides.ascent_steering_file) override_ascent_steering(job.config, *options.overrides.ascent_steering_file);
+      job.system = std::make_unique<DavemlVehicleSystem>(vehicle);  // loads the models
+    } else {
+      const nlohmann::json as_run = apply_overrides(config_in, options.overrides);
+      job.config = parse_config(as_run, base_directory);
+      if (options.overrides.ascent_steering_file) override_ascent_steering(job.config, *options.overrides.ascent_steering_file);
+      job.system = make_system(job.config);  // reads data files
+    }
     job.selection = select_signals(*job.system, job.config.output_signals);
   } catch (const ConfigError& e) {
     result = ended_early(log, e.what(), 2, e.what());

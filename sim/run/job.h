@@ -68,6 +68,11 @@ struct JobResult {
   std::string summary;  ///< on success: what ran, how far, at what cost, and where the output is
 };
 
+/// Whether a config describes a vehicle assembled from DAVE-ML models (a
+/// top-level "daveml_vehicle" section beside its "sim" section; sim/daveml):
+/// run_job flies such a config with DavemlVehicleSystem.
+bool is_daveml_vehicle_config(const nlohmann::json& config);
+
 /// The system a config describes: the WBRV mission when it has a "mission"
 /// section (6-DOF, or point mass with "dynamics": "point_mass"), otherwise a rigid vehicle with simple aerodynamics (NESC cases).
 /// Reads the data files (errors name the file and line).
