@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/output_paths.h"
 #include "app/report_files.h"
 #include "io/hdf5_reader.h"
 #include "rlvsim/compare_plot_script.h"
@@ -20,6 +21,17 @@ CLI::App* add_compare_command(CLI::App& app, CompareCommandOptions& o) {
 }
 
 int run_compare_command(const CompareCommandOptions& o) {
+  if (refuse_missing_input("compare", o.run) || refuse_missing_input("compare", o.reference) ||
+      (o.markdown && refuse_empty_output("compare", "--markdown", *o.markdown)) ||
+      (o.json && refuse_empty_output("compare", "--json", *o.json))) {
+    return 2;
+  }
+  const std::string md =
+      o.markdown ? *o.markdown : std::filesystem::path(o.run).replace_extension(".compare.md").string();
+  const std::string json =
+      o.json ? *o.json : std::filesystem::path(o.run).replace_extension(".compare.json").string();
+  const std::vector<CommandInput> inputs{{o.run, "the run file"}, {o.reference, "the reference file"}};
+  if (refuse_output_over_input("compare", md, inputs) || refuse_output_over_input("compare", json, inputs)) return 2;
   TrajectoryComparison c;
   try {
     c = compare_trajectories(TrajectoryReader(o.run), TrajectoryReader(o.reference));
@@ -28,10 +40,6 @@ int run_compare_command(const CompareCommandOptions& o) {
     return 2;
   }
   std::cout << format_comparison_text(c);
-  const std::string md =
-      o.markdown.empty() ? std::filesystem::path(o.run).replace_extension(".compare.md").string() : o.markdown;
-  const std::string json =
-      o.json.empty() ? std::filesystem::path(o.run).replace_extension(".compare.json").string() : o.json;
   try {
     write_report_files(md, format_comparison_markdown(c), json, comparison_to_json(c));
   } catch (const std::exception& e) {

@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/output_paths.h"
 #include "io/csv_export.h"
 
 namespace rlvsim::app {
@@ -13,6 +14,9 @@ CLI::App* add_export_command(CLI::App& app, ExportCommandOptions& o) {
 }
 
 int run_export_command(const ExportCommandOptions& o) {
+  if (refuse_missing_input("export", o.input) || refuse_empty_output("export", "--csv", o.csv)) return 2;
+  const std::vector<CommandInput> inputs{{o.input, "the run file"}};
+  if (refuse_output_over_input("export", o.csv, inputs)) return 2;
   try {
     export_trajectory_csv(o.input, o.csv);
     std::cout << "wrote " << o.csv << '\n';

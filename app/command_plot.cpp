@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/output_paths.h"
 #include "io/campaign_file_writer.h"
 #include "io/campaign_reader.h"
 #include "rlvsim/campaign_plot_script.h"
@@ -16,8 +17,7 @@ namespace rlvsim::app {
 CLI::App* add_plot_command(CLI::App& app, PlotCommandOptions& o) {
   auto* plot = app.add_subcommand("plot", "PNG figures mirroring the paper's Figures 6-15 (python3-matplotlib)");
   plot->add_option("run", o.input, "HDF5 file written by rlvsim run (or a campaign of rlvsim montecarlo)")
-      ->required()
-      ->check(CLI::ExistingFile);
+      ->required();
   plot->add_option("-d,--dir", o.dir, "output folder")->capture_default_str();
   plot->add_option("--run", o.kept_run, "campaign file: plot the kept trajectory 'nominal' or INDEX as a run");
   return plot;
@@ -45,6 +45,7 @@ int run_plot_script(const char* script_text, const std::vector<std::string>& arg
 }
 
 int run_plot_command(const PlotCommandOptions& o) {
+  if (refuse_missing_input("plot", o.input)) return 2;
   if (!is_campaign_file(o.input)) {
     if (!o.kept_run.empty()) {
       std::cerr << "plot error: --run needs a campaign file; " << o.input << " is not one\n";

@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/output_paths.h"
 #include "app/report_files.h"
 #include "io/campaign_reader.h"
 #include "io/campaign_report.h"
@@ -18,8 +19,14 @@ CLI::App* add_report_command(CLI::App& app, ReportCommandOptions& o) {
 }
 
 int run_report_command(const ReportCommandOptions& o) {
-  const std::string md = o.markdown.empty() ? report_path_beside(o.input, ".report.md") : o.markdown;
-  const std::string json = o.json.empty() ? report_path_beside(o.input, ".report.json") : o.json;
+  if (refuse_missing_input("report", o.input) || (o.markdown && refuse_empty_output("report", "--markdown", *o.markdown)) ||
+      (o.json && refuse_empty_output("report", "--json", *o.json))) {
+    return 2;
+  }
+  const std::string md = o.markdown ? *o.markdown : report_path_beside(o.input, ".report.md");
+  const std::string json = o.json ? *o.json : report_path_beside(o.input, ".report.json");
+  const std::vector<CommandInput> inputs{{o.input, "the run file"}};
+  if (refuse_output_over_input("report", md, inputs) || refuse_output_over_input("report", json, inputs)) return 2;
   try {
     if (is_campaign_file(o.input)) {
       // A Monte Carlo campaign (rlvsim_file_format "rlvsim campaign v1"): io/campaign_report.h.

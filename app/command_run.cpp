@@ -1,9 +1,12 @@
 #include <unistd.h>
 
+#include <filesystem>
 #include <iostream>
 
 #include "app/commands.h"
 #include "app/interrupt.h"
+#include "app/output_paths.h"
+#include "io/config_reader.h"
 #include "rlvsim/default_config.h"
 
 namespace rlvsim::app {
@@ -27,7 +30,50 @@ CLI::App* add_run_command(CLI::App& app, RunCommandOptions& o) {
   return run;
 }
 
+namespace {
+
+/// The integrator the run will use: --integrator, else /solver/integrator of the config (its section file
+/// read if it names one), else CVODE BDF; "" if the config cannot be read (the run then says why).
+std::string effective_integrator(const RunCommandOptions& o) {
+  if (!o.integrator.empty()) return o.integrator;
+  try {
+    const nlohmann::json j = o.config.empty() ? default_job_config() : read_json_file(o.config);
+    if (!j.is_object() || !j.contains("solver")) return "bdf";
+    nlohmann::json solver = j["solver"];
+    if (solver.is_string()) {
+      const std::string base = o.config.empty() ? default_job_data_directory()
+                                                : std::filesystem::absolute(o.config).parent_path().string();
+      solver = read_json_file((std::filesystem::path(base) / solver.get<std::string>()).string());
+    }
+    if (!solver.is_object() || !solver.contains("integrator")) return "bdf";
+    return solver["integrator"].is_string() ? solver["integrator"].get<std::string>() : "";
+  } catch (const std::exception&) {
+    return "";
+  }
+}
+
+/// The checks before anything runs or is written (app/output_paths.h): true if the command is refused.
+bool refuse_run_arguments(const RunCommandOptions& o) {
+  if (refuse_empty_output("run", "-o/--output", o.job.output_path)) return true;
+  if (o.step) {
+    const std::string integrator = effective_integrator(o);
+    if (integrator == "bdf" || integrator == "adams") {
+      std::cerr << "run error: --step applies to rk4 and euler only (the integrator is " << integrator
+                << ", which chooses its own steps)\n";
+      return true;
+    }
+  }
+  const auto inputs = o.config.empty() ? config_json_inputs(default_job_config(), default_job_data_directory())
+                                       : config_inputs(o.config);
+  auto all = inputs;
+  if (!o.steering.empty()) all.push_back({o.steering, "the --steering file"});
+  return refuse_output_over_input("run", o.job.output_path, all);
+}
+
+}  // namespace
+
 int run_run_command(RunCommandOptions o) {
+  if (refuse_run_arguments(o)) return 2;
   JobOptions& options = o.job;
   if (!o.integrator.empty()) options.overrides.integrator = o.integrator;
   if (!o.dynamics.empty()) options.overrides.dynamics = o.dynamics;

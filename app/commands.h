@@ -30,7 +30,8 @@ int run_run_command(RunCommandOptions options);
 CLI::App* add_check_command(CLI::App& app, std::string& config_path);
 int run_check_command(const std::string& config_path);
 
-// rlvsim export RUN.h5 --csv FILE: /trajectory as CSV (io/csv_export.h); 0 or 1.
+// rlvsim export RUN.h5 --csv FILE: /trajectory as CSV (io/csv_export.h); 0, 1,
+// or 2 if RUN.h5 is missing or FILE is empty or RUN.h5 itself.
 struct ExportCommandOptions {
   std::string input, csv;
 };
@@ -39,9 +40,11 @@ int run_export_command(const ExportCommandOptions& options);
 
 // rlvsim report RUN.h5 [--markdown FILE] [--json FILE]: a run's report
 // (io/run_report.h) or a campaign's (io/campaign_report.h), on screen and in
-// both files (app/report_files.h); 0, or 1 if the input or a file fails.
+// both files (app/report_files.h); 0, 2 if the input is missing or an output
+// would overwrite it, 1 if reading it or writing a file fails.
 struct ReportCommandOptions {
-  std::string input, markdown, json;
+  std::string input;
+  std::optional<std::string> markdown, json;  ///< unset: beside the input
 };
 CLI::App* add_report_command(CLI::App& app, ReportCommandOptions& options);
 int run_report_command(const ReportCommandOptions& options);
@@ -59,9 +62,12 @@ int run_plot_script(const char* script_text, const std::vector<std::string>& arg
 
 // rlvsim compare RUN.h5 REFERENCE.h5 [--markdown FILE] [--json FILE] [--plot DIR]:
 // deviations of RUN from REFERENCE (sim/reference/trajectory_comparison.h);
-// 0, 1 if a file cannot be written, 2 if the inputs cannot be compared.
+// 0, 1 if a file cannot be written, 2 if the inputs are missing or cannot be
+// compared, or an output would overwrite one of them (app/output_paths.h).
 struct CompareCommandOptions {
-  std::string run, reference, markdown, json, plot_dir;
+  std::string run, reference;
+  std::optional<std::string> markdown, json;  ///< unset: beside RUN
+  std::string plot_dir;
 };
 CLI::App* add_compare_command(CLI::App& app, CompareCommandOptions& options);
 int run_compare_command(const CompareCommandOptions& options);

@@ -15,9 +15,12 @@
 //   rlvsim compare RUN.h5 REFERENCE.h5 [--markdown FILE] [--json FILE] [--plot DIR]
 //   rlvsim --help | --version
 //
-// Exit codes: 0 success, 1 run or output failure, 2 bad config or arguments,
+// Exit codes: 0 success, 1 run or output failure, 2 bad config or arguments
+// (an unknown command, a missing input, an output that would overwrite an
+// input: app/output_paths.h),
 // 130 (143) run interrupted by SIGINT (SIGTERM): the file is complete up to then.
 
+#include <iostream>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -51,6 +54,19 @@ int main(int argc, char** argv) {
   auto* opt = add_optimize_command(app, optimize_options);
   auto* mc = add_montecarlo_command(app, montecarlo_options);
 
+  if (argc >= 2 && argv[1][0] != '-') {
+    // CLI11 would say "A subcommand is required": name the word and the commands.
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+      known = known || sub->get_name() == argv[1];
+    }
+    if (!known) {
+      std::cerr << "unknown command '" << argv[1] << "' (commands: " << names << ")\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -14,10 +14,12 @@
 
 #include "app/campaign_mpi.h"
 #include "app/interrupt.h"
+#include "app/output_paths.h"
 #include "io/config_reader.h"
 #include "sim/campaign/campaign.h"
 #include "sim/campaign/campaign_driver.h"
 #include "sim/campaign/campaign_request.h"
+#include "sim/run/job.h"
 #include "rlvsim/default_config.h"
 
 namespace rlvsim::app {
@@ -183,6 +185,13 @@ void print_result(const MonteCarloOptions& o, const CampaignJobResult& r) {
 }  // namespace
 
 int run_montecarlo_command(const MonteCarloOptions& o) {
+  if (refuse_empty_output("montecarlo", "-o/--output", o.output)) return 2;
+  std::vector<CommandInput> inputs = o.config.empty()
+                                         ? config_json_inputs(default_job_config(), default_job_data_directory())
+                                         : config_inputs(o.config);
+  if (!o.dispersion.empty()) inputs.push_back({o.dispersion, "the --dispersion file"});
+  if (!o.limits.empty()) inputs.push_back({o.limits, "the --limits file"});
+  if (refuse_output_over_input("montecarlo", o.output, inputs)) return 2;
   // MPI only under an MPI launcher (app/campaign_mpi.h); every rank reads the config itself.
   std::unique_ptr<MpiCampaignTransport> mpi;
   if (launched_by_mpi_launcher()) {

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "app/output_paths.h"
 #include "io/config_reader.h"
 #include "sim/reference/ascent_optimizer.h"
 #include "rlvsim/default_config.h"
@@ -35,9 +36,19 @@ std::string describe(const AscentPerformance& p) {
                      p.burnout_mach, p.burnout_time_s, p.burnout_altitude_m / 1e3, p.max_dynamic_pressure_Pa / 1e3,
                      p.max_q_alpha_Pa_rad, p.max_q_alpha_time_s, p.separation_time_s, p.apogee_m / 1e3);
 }
+
+/// -o empty, or naming the config or a file it names (app/output_paths.h): true if refused.
+bool refuse_optimize_output(const OptimizeOptions& o) {
+  if (refuse_empty_output("optimize", "-o/--output", o.output)) return true;
+  const auto inputs = o.config.empty() ? config_json_inputs(default_job_config(), default_job_data_directory())
+                                       : config_inputs(o.config);
+  return refuse_output_over_input("optimize", o.output, inputs) ||
+         refuse_output_over_input("optimize", o.reference, inputs);
+}
 }  // namespace
 
 int run_optimize_command(const OptimizeOptions& o) {
+  if (refuse_optimize_output(o)) return 2;
   nlohmann::json j;
   std::string base, source;
   try {

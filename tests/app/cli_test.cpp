@@ -1,8 +1,10 @@
 // The command-line program end to end: --version, check, run with overrides,
 // export to CSV, and the exit codes of the contract (0 success, 1 run
-// failure, 2 bad config or arguments). Truth: the CLI's documented contract
-// (README "Commands") and the output grid arithmetic (30 s at 20 Hz = 601 rows,
-// plus one row per event).
+// failure, 2 bad config or arguments: among them a missing input, an empty
+// output option, an output that is an input (app/output_paths.h), an unknown
+// command, and --step that the integrator would ignore). Truth: the CLI's
+// documented contract (README "Commands") and the output grid arithmetic
+// (30 s at 20 Hz = 601 rows, plus one row per event).
 
 #include <doctest/doctest.h>
 
@@ -13,6 +15,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -23,7 +26,11 @@ namespace {
 
 using Result = rlvsim::test::ShellResult;
 
-Result sh(const std::string& args) { return rlvsim::test::shell(std::string(RLVSIM_BINARY) + " " + args); }
+// RLVSIM_CLI_BINARY, if set, names another build of the program to test (e.g. an older one).
+Result sh(const std::string& args) {
+  const char* other = std::getenv("RLVSIM_CLI_BINARY");
+  return rlvsim::test::shell(std::string(other != nullptr ? other : RLVSIM_BINARY) + " " + args);
+}
 
 const std::string kCase9 = std::string(RLVSIM_SOURCE_DIR) + "/validation/nesc/atmos_09.json";
 const std::filesystem::path kTmp = rlvsim::test::temp_dir();
@@ -156,4 +163,118 @@ TEST_CASE("compare writes the comparison beside the run, draws Figure 5, and rej
   CHECK(bad.output.rfind("compare error: reference file '" + nesc + "' has no signal /trajectory/flight_path_angle", 0) ==
         0);
   CHECK(sh("compare " + calm + " /nonexistent/reference.h5").exit_code == 2);
+}
+
+namespace {
+
+/// The output is exactly one line (error messages are one line).
+bool one_line(const Result& r) { return !r.output.empty() && r.output.find('\n') == r.output.size() - 1; }
+
+std::string file_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// A complete NESC case 9 run in kTmp, written once for the tests below.
+std::string case9_run() {
+  static const std::string out = [] {
+    const std::string path = (kTmp / "rlvsim_cli_inputs.h5").string();
+    REQUIRE(sh("run " + kCase9 + " -o " + path).exit_code == 0);
+    return path;
+  }();
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("an output that is also an input is refused with exit code 2 before anything is written") {
+  const std::string run = case9_run();
+  const std::string before = file_text(run);
+  const auto refused = [&](const std::string& args, const std::string& line, const std::filesystem::path& input) {
+    const std::string kept = file_text(input);
+    const Result r = sh(args);
+    INFO(args, "\n", r.output);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output == line + "\n");
+    CHECK(file_text(input) == kept);
+  };
+  const std::string dotted = (kTmp / "." / "rlvsim_cli_inputs.h5").string();  // another spelling of the run file
+  refused("export " + run + " --csv " + dotted,
+          "export error: output " + dotted + " is also an input (the run file); nothing was written", run);
+  refused("report " + run + " --json " + run,
+          "report error: output " + run + " is also an input (the run file); nothing was written", run);
+  const std::filesystem::path link = kTmp / "rlvsim_cli_inputs_link.h5";
+  std::filesystem::remove(link);
+  std::filesystem::create_symlink(run, link);
+  refused("report " + run + " --markdown " + link.string(),
+          "report error: output " + link.string() + " is also an input (the run file); nothing was written", run);
+  refused("compare " + run + " " + dotted + " --markdown " + run,
+          "compare error: output " + run + " is also an input (the run file); nothing was written", run);
+  CHECK(file_text(run) == before);
+
+  // A config, and a section file it names (resolved against its folder).
+  const std::filesystem::path dir = kTmp / "rlvsim_cli_inputs_config";
+  std::filesystem::create_directories(dir);
+  const std::string config = (dir / "mission.json").string(), gnc = (dir / "gnc.json").string();
+  std::ofstream(config) << "{\"mission\": {\"gnc\": \"gnc.json\"}}\n";
+  std::ofstream(gnc) << "{}\n";
+  refused("run " + config + " -o " + config,
+          "run error: output " + config + " is also an input (the config file); nothing was written", config);
+  refused("run " + config + " -o " + gnc,
+          "run error: output " + gnc + " is also an input (a file the config names); nothing was written", gnc);
+  refused("montecarlo " + config + " -o " + config,
+          "montecarlo error: output " + config + " is also an input (the config file); nothing was written", config);
+  refused("montecarlo " + config + " --limits " + gnc + " -o " + gnc,
+          "montecarlo error: output " + gnc + " is also an input (a file the config names); nothing was written", gnc);
+  refused("optimize " + config + " -o " + config,
+          "optimize error: output " + config + " is also an input (the config file); nothing was written", config);
+}
+
+TEST_CASE("an output option given empty is exit code 2 with one line naming the option") {
+  const std::string run = case9_run();
+  const auto refused = [](const std::string& args, const std::string& option) {
+    const Result r = sh(args);
+    INFO(args, "\n", r.output);
+    CHECK(r.exit_code == 2);
+    CHECK(one_line(r));
+    CHECK(r.output.find(option + " is empty") != std::string::npos);
+  };
+  refused("run " + kCase9 + " -o ''", "-o/--output");
+  refused("export " + run + " --csv ''", "--csv");
+  refused("report " + run + " --markdown ''", "--markdown");
+  refused("report " + run + " --json ''", "--json");
+  refused("compare " + run + " " + run + " --json ''", "--json");
+  refused("montecarlo " + kCase9 + " -o ''", "-o/--output");
+  refused("optimize " + kCase9 + " -o ''", "-o/--output");
+}
+
+TEST_CASE("an unknown command is exit code 2 with one line naming it and the commands") {
+  const Result r = sh("bogus");
+  CHECK(r.exit_code == 2);
+  CHECK(r.output ==
+        "unknown command 'bogus' (commands: run, check, export, report, plot, compare, optimize, montecarlo)\n");
+}
+
+TEST_CASE("a missing input file is exit code 2 with one line naming it in every command") {
+  const std::string missing = "/nonexistent/rlvsim_run.h5";
+  for (const std::string args : {"report " + missing, "plot " + missing, "export " + missing + " --csv x.csv",
+                                 "compare " + missing + " " + missing}) {
+    const Result r = sh(args);
+    INFO(args, "\n", r.output);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output == args.substr(0, args.find(' ')) + " error: input file '" + missing + "' does not exist\n");
+  }
+}
+
+TEST_CASE("--step with an integrator that chooses its own steps is exit code 2, one line") {
+  const std::string out = (kTmp / "rlvsim_cli_step.h5").string();
+  std::filesystem::remove(out);
+  for (const std::string args : {"--integrator bdf --step 0.01", "--integrator adams --step 0.01", "--step 0.01"}) {
+    const Result r = sh("run " + kCase9 + " -o " + out + " " + args);  // case 9's own integrator is bdf
+    INFO(args, "\n", r.output);
+    CHECK(r.exit_code == 2);
+    CHECK(one_line(r));
+    CHECK(r.output.find("--step applies to rk4 and euler only") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(out));
+  }
 }
