@@ -110,14 +110,19 @@ TEST_CASE("every key table of the parser is documented in docs/config.md with ex
   const auto documented = documented_sections();
   const auto parsed = parser_sections();
   REQUIRE(parsed.size() > 40);  // every parser file registered its tables (the test links them all)
-  for (const auto& [section, keys] : parsed) {
+  // Named members, not a structured binding: clang 14 (the sanitizer build)
+  // cannot capture a binding in the lambdas INFO and CHECK_MESSAGE make.
+  for (const auto& entry : parsed) {
+    const std::string& section = entry.first;
+    const auto& keys = entry.second;
     INFO("section " << section);
     const auto doc = documented.find(section);
     REQUIRE_MESSAGE(doc != documented.end(), "no heading \"### `" << section << "`\" in docs/config.md");
     for (const std::string& key : keys) CHECK_MESSAGE(doc->second.count(key) == 1, "key not documented: " << key);
     for (const std::string& key : doc->second) CHECK_MESSAGE(keys.count(key) == 1, "documented key not parsed: " << key);
   }
-  for (const auto& [section, keys] : documented) {
+  for (const auto& entry : documented) {
+    const std::string& section = entry.first;
     CHECK_MESSAGE(parsed.count(section) == 1, "docs/config.md documents a section the parser has no table for: " << section);
   }
 }
