@@ -12,6 +12,8 @@
 
 #include <doctest/doctest.h>
 
+#include "tests/config_error_of.h"
+
 #include "tests/test_temp_dir.h"
 
 #include <cmath>
@@ -25,16 +27,7 @@ namespace {
 
 using nlohmann::json;
 
-/// The message of the ConfigError thrown by f, or "(no exception)".
-template <class F>
-std::string config_error_of(F&& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
+using rlvsim::test::config_error_of;
 
 /// Writes text to a fresh file under the system temp directory.
 std::string write_temp_file(const std::string& name, const std::string& text) {

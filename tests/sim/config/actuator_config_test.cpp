@@ -18,6 +18,8 @@
 
 #include <doctest/doctest.h>
 
+#include "tests/config_error_of.h"
+
 #include "tests/test_temp_dir.h"
 
 #include <cmath>
@@ -37,16 +39,7 @@ using nlohmann::json;
 constexpr double kDeg = std::numbers::pi / 180.0;  // [rad/deg]
 constexpr double kConversion = 1e-15;              // [-] see the file comment
 
-/// The message of the ConfigError thrown by f, or "(no exception)".
-template <class F>
-std::string config_error_of(F&& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
+using rlvsim::test::config_error_of;
 
 /// A valid section with one actuator; tests break one thing at a time.
 json valid_section() {

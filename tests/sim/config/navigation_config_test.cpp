@@ -12,6 +12,8 @@
 
 #include <doctest/doctest.h>
 
+#include "tests/config_error_of.h"
+
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -30,16 +32,7 @@ using nlohmann::json;
 
 const std::string kConfigDir = std::string(RLVSIM_SOURCE_DIR) + "/config/wbrv";
 
-/// The message of the ConfigError thrown by f, or "(no exception)".
-template <class F>
-std::string config_error_of(F&& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
+using rlvsim::test::config_error_of;
 
 std::string navigation_error(const json& j) {
   return config_error_of([&] { (void)parse_navigation(ConfigNode(j), ""); });
